@@ -16,7 +16,8 @@ option(RYNN_TESTS "Build the test suite" ON)
 option(RYNN_BENCH "Build benchmarks" ON)
 
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
-add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-sign-compare)
+# -Wno-maybe-uninitialized: GCC 12 reports false positives inside its AVX-512 intrinsics when Eigen inlines them.
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-sign-compare -Wno-maybe-uninitialized)
 if(RYNN_NATIVE)
   add_compile_options(-march=native)
 endif()

@@ -1,0 +1,9 @@
+# Benchmarks that compare rynn with reference libraries. Not part of rynn; never run as timed tests.
+# openblas_gemm: the same measurement as `rynn bench gemm`, through OpenBLAS's cblas_sgemm.
+find_library(OPENBLAS_LIB NAMES openblas)
+find_path(OPENBLAS_INCLUDE NAMES cblas.h PATHS /usr/include/x86_64-linux-gnu/openblas-pthread /usr/include/openblas)
+if(OPENBLAS_LIB AND OPENBLAS_INCLUDE)
+  add_executable(openblas_gemm openblas_gemm.cpp)
+  target_include_directories(openblas_gemm PRIVATE ${OPENBLAS_INCLUDE})
+  target_link_libraries(openblas_gemm PRIVATE ${OPENBLAS_LIB} nlohmann_json::nlohmann_json)
+endif()

@@ -1,0 +1,72 @@
+#include "sim/task.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "core/check.h"
+
+namespace rynn::sim {
+
+double half_height(const ObjectDef& o) {
+  switch (o.shape) {
+    case Shape::kBox: return o.size[2];
+    case Shape::kCylinder: return o.size[1];
+    case Shape::kBasket: return 0.0;
+    case Shape::kCabinet: return o.size[2];
+    case Shape::kButton: return o.size[1];
+  }
+  return 0.0;
+}
+
+double top_offset(const ObjectDef& o) {
+  switch (o.shape) {
+    case Shape::kBasket: return 0.01;                 // the floor's top
+    case Shape::kButton: return o.size[1] + 0.024;   // the cap's top
+    default: return half_height(o);
+  }
+}
+
+double footprint_radius(const ObjectDef& o) {
+  switch (o.shape) {
+    case Shape::kCylinder:
+    case Shape::kButton: return o.size[0];
+    case Shape::kCabinet: return std::hypot(o.size[0], o.size[1]) + 0.01;
+    case Shape::kBasket: return std::hypot(o.size[0], o.size[1]) + 0.006;
+    case Shape::kBox: return std::hypot(o.size[0], o.size[1]);
+  }
+  return 0.0;
+}
+
+const ObjectDef& find_object(const TaskDef& t, const std::string& name) {
+  for (const auto& o : t.objects)
+    if (o.name == name) return o;
+  RYNN_CHECK(false) << "task " << t.suite << "/" << t.name << " has no object '" << name << "'";
+  return t.objects.front();
+}
+
+std::vector<std::string> registered_suites() {
+  return {"spatial", "object", "goal", "long", "so100_block", "so100_strawberry"};
+}
+
+const std::vector<TaskDef>& suite_tasks(const std::string& suite) {
+  static const std::map<std::string, std::vector<TaskDef>> all = [] {
+    std::map<std::string, std::vector<TaskDef>> m;
+    m["spatial"] = spatial_suite();
+    m["object"] = object_suite();
+    m["goal"] = goal_suite();
+    m["long"] = long_suite();
+    m["so100_block"] = so100_suite("so100_block");
+    m["so100_strawberry"] = so100_suite("so100_strawberry");
+    return m;
+  }();
+  auto it = all.find(suite);
+  if (it == all.end()) {
+    std::string names;
+    for (const auto& s : registered_suites()) names += (names.empty() ? "" : ", ") + s;
+    throw_error("unknown sim suite '", suite, "' (valid: ", names, ")");
+  }
+  return it->second;
+}
+
+}  // namespace rynn::sim

@@ -1,0 +1,5 @@
+rynn_add_test(tokenizers_bpe_test SOURCES bpe_test.cpp LIBS rynn_tokenizers LABELS unit)
+rynn_add_test(tokenizers_bins_test SOURCES bins_test.cpp LIBS rynn_tokenizers LABELS unit)
+rynn_add_test(tokenizers_vocab_test SOURCES vocab_test.cpp LIBS rynn_tokenizers LABELS unit)
+rynn_add_test(tokenizers_sequence_test SOURCES sequence_test.cpp LIBS rynn_tokenizers LABELS unit)
+rynn_add_test(tokenizers_mask_test SOURCES mask_test.cpp LIBS rynn_tokenizers LABELS unit)
