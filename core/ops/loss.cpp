@@ -71,12 +71,13 @@ Tensor cross_entropy(const Tensor& logits_in, const Tensor& targets_in, const Cr
   }
   Tensor out = Tensor::scalar((float)loss);
 
-  if (needs_grad({&logits_in}) && count > 0) {
+  if (needs_grad({&logits_in})) {
     float z = opt.z_loss;
     int64_t ignore = opt.ignore_index;
     double inv_w = w_sum != 0 ? 1.0 / w_sum : 0.0;
     record(out, "cross_entropy", {logits_in}, [x, t, w, lse, N, C, z, ignore, inv_w, count](const Tensor& g) {
       float go = g.item();
+      if (count == 0) return std::vector<Tensor>{Tensor::zeros({N, C})};
       Tensor gx = Tensor::empty({N, C});
       const float* xp = x.data();
       const int64_t* tp = t.data_i64();

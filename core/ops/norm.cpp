@@ -39,9 +39,10 @@ Tensor as_f32(const Tensor& t) { return t.defined() ? contiguous(t.detach()) : T
 Tensor rms_norm(const Tensor& x_in, const Tensor& weight, float eps) {
   RYNN_CHECK(x_in.dtype() == DType::F32 && x_in.dim() >= 1) << "rms_norm: f32 input of rank >= 1 expected";
   const int64_t D = x_in.size(-1), rows = x_in.numel() / std::max<int64_t>(D, 1);
-  if (weight.defined())
+  if (weight.defined()) {
     RYNN_CHECK(weight.dim() == 1 && weight.size(0) == D)
         << "rms_norm: weight " << to_string(weight.shape()) << " for x " << to_string(x_in.shape());
+  }
   Tensor x = contiguous(x_in.detach()), w = as_f32(weight);
   Tensor out = Tensor::empty(x.shape());
   Tensor rstd = Tensor::empty({rows});
@@ -179,9 +180,10 @@ Tensor layer_norm(const Tensor& x, const Tensor& weight, const Tensor& bias, flo
           << "layer_norm: weight/bias " << to_string(p.shape()) << " must be x's trailing dims, x " << to_string(x.shape());
     prows = p.numel() / D;
   }
-  if (weight.defined() && bias.defined())
+  if (weight.defined() && bias.defined()) {
     RYNN_CHECK(weight.shape() == bias.shape())
         << "layer_norm: weight " << to_string(weight.shape()) << " vs bias " << to_string(bias.shape());
+  }
   return layer_norm_rows(x, weight, bias, eps, {x.numel() / std::max<int64_t>(D, 1), D, prows}, "layer_norm");
 }
 
@@ -192,9 +194,10 @@ Tensor group_norm(const Tensor& x_in, int64_t groups, const Tensor& weight, cons
   const int64_t N = x_in.size(0), C = x_in.size(1);
   RYNN_CHECK(groups > 0 && C % groups == 0) << "group_norm: " << C << " channels in " << groups << " groups";
   for (const Tensor* p : {&weight, &bias})
-    if (p->defined())
+    if (p->defined()) {
       RYNN_CHECK(p->dim() == 1 && p->size(0) == C)
           << "group_norm: weight/bias " << to_string(p->shape()) << " for " << C << " channels";
+    }
   const int64_t S = x_in.numel() / std::max<int64_t>(N * C, 1), cg = C / groups, L = cg * S;
   const int64_t rows = N * groups;
   Tensor x = contiguous(x_in.detach()), w = as_f32(weight), b = as_f32(bias);

@@ -48,9 +48,9 @@ void softmax_row(const float* x, float* y, int64_t n, int64_t st, bool log_out) 
       s += e;
     }
   }
-  if (log_out) {
-    float lse = m + (float)std::log(s);
-    for (int64_t j = 0; j < n; ++j) y[j * st] = x[j * st] - lse;
+  if (log_out) {  // (x - m) is exact; subtracting m + log(s) in one go would lose digits for large x
+    float ls = (float)std::log(s);
+    for (int64_t j = 0; j < n; ++j) y[j * st] = (x[j * st] - m) - ls;
   } else {
     float inv = (float)(1.0 / s);
     for (int64_t j = 0; j < n; ++j) y[j * st] *= inv;

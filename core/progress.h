@@ -1,0 +1,30 @@
+#pragma once
+// A progress bar with rate and ETA on stderr, for long work (demo generation, training, evaluation).
+// On a terminal it redraws one line; otherwise (logs, CI) it prints a plain line every `log_every_s` seconds
+// and at the end, so logs stay readable.
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+namespace rynn {
+
+class Progress {
+ public:
+  Progress(std::string label, int64_t total, double log_every_s = 10.0);
+  ~Progress();
+  // Sets the count of finished units and an optional status text ("loss 2.31").
+  void update(int64_t done, const std::string& status = "");
+  void finish(const std::string& status = "");
+  static std::string format_duration(double seconds);  // "1h02m", "3m05s", "12s"
+
+ private:
+  void draw(bool final);
+  std::string label_;
+  int64_t total_, done_ = 0, start_done_ = -1;
+  std::string status_;
+  bool tty_, finished_ = false;
+  double log_every_s_;
+  std::chrono::steady_clock::time_point start_, last_draw_;
+};
+
+}  // namespace rynn

@@ -1,0 +1,125 @@
+// Config files: defaults in structs, base: inheritance, overrides, and errors naming file, line and key.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/check.h"
+#include "train/config_io.h"
+
+using namespace rynn;
+using namespace rynn::train;
+
+namespace {
+struct Opt {
+  double lr = 1e-3;
+  int64_t steps = 100;
+  bool wrist = true;
+  std::string name = "run";
+  std::string head = "continuous";
+  std::vector<int64_t> tasks;
+  struct {
+    int64_t layers = 2;
+    float eps = 1e-5f;
+  } model;
+  void visit(ConfigVisitor& v) {
+    v.field("name", name, "run name");
+    v.section("train", "training", [&](ConfigVisitor& t) {
+      t.field("lr", lr, "learning rate", positive());
+      t.field("steps", steps, "optimizer steps", at_least(1));
+      t.field("tasks", tasks, "task ids");
+      t.choice("head", head, {"continuous", "discrete"}, "action head");
+    });
+    v.section("model", "model", [&](ConfigVisitor& m) {
+      m.field("layers", model.layers, "layers", at_least(1));
+      m.field("eps", model.eps, "eps", positive());
+      m.field("wrist", wrist, "wrist camera");
+    });
+  }
+};
+
+std::string error_of(const std::string& yaml, const std::vector<std::string>& ov = {}) {
+  Opt o;
+  try {
+    read_config(parse_config_tree(yaml, "cfg.yaml", ov), [&](ConfigVisitor& v) { o.visit(v); });
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(ConfigIO, DefaultsFromStructValuesFromFile) {
+  Opt o;
+  read_config(parse_config_tree("train:\n  lr: 0.5\n  tasks: [0, 3]\nmodel:\n  wrist: false\n", "cfg.yaml"),
+              [&](ConfigVisitor& v) { o.visit(v); });
+  EXPECT_DOUBLE_EQ(o.lr, 0.5);
+  EXPECT_EQ(o.steps, 100);  // default kept
+  EXPECT_EQ(o.tasks, (std::vector<int64_t>{0, 3}));
+  EXPECT_FALSE(o.wrist);
+  EXPECT_EQ(o.model.layers, 2);
+}
+
+TEST(ConfigIO, ErrorsNameFileLineAndKey) {
+  EXPECT_EQ(error_of("train:\n  lrr: 1\n").rfind("cfg.yaml:2: unknown key train.lrr", 0), 0u) << error_of("train:\n  lrr: 1\n");
+  EXPECT_NE(error_of("train:\n  steps: many\n").find("cfg.yaml:2: train.steps: expected an integer, got 'many'"),
+            std::string::npos);
+  EXPECT_NE(error_of("train:\n  lr: -1\n").find("train.lr: -1 is out of range (0, inf)"), std::string::npos);
+  EXPECT_NE(error_of("train:\n  head: both\n").find("'both' is not one of continuous, discrete"), std::string::npos);
+  EXPECT_NE(error_of("model: 3\n").find("model: expected a section"), std::string::npos);
+  EXPECT_NE(error_of("train: [\n").find("YAML syntax error"), std::string::npos);
+  EXPECT_EQ(error_of("model:\n  wrist: false\n"), "");
+}
+
+TEST(ConfigIO, OverridesWinAndAreNamedInErrors) {
+  Opt o;
+  read_config(parse_config_tree("train:\n  lr: 0.5\n", "cfg.yaml", {"train.lr=0.25", "model.layers=6", "train.tasks=[1,2]"}),
+              [&](ConfigVisitor& v) { o.visit(v); });
+  EXPECT_DOUBLE_EQ(o.lr, 0.25);
+  EXPECT_EQ(o.model.layers, 6);
+  EXPECT_EQ(o.tasks, (std::vector<int64_t>{1, 2}));
+  EXPECT_NE(error_of("", {"train.steps=0"}).find("command line train.steps=0: train.steps: 0 is out of range"),
+            std::string::npos);
+  EXPECT_NE(error_of("", {"train.nope=1"}).find("unknown key train.nope"), std::string::npos);
+  EXPECT_NE(error_of("", {"garbage"}).find("must look like key.sub=value"), std::string::npos);
+}
+
+TEST(ConfigIO, BaseInheritanceMergesSectionsAndReportsTheRightFile) {
+  namespace fs = std::filesystem;
+  fs::path d = fs::temp_directory_path() / ("rynn_cfg_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  std::ofstream(d / "base.yaml") << "name: base\ntrain:\n  lr: 0.1\n  steps: 7\nmodel:\n  layers: 4\n";
+  std::ofstream(d / "child.yaml") << "base: base.yaml\ntrain:\n  lr: 0.2\n";
+  std::ofstream(d / "bad.yaml") << "base: base.yaml\nmodel:\n  layerz: 1\n";
+  Opt o;
+  read_config(load_config_tree((d / "child.yaml").string()), [&](ConfigVisitor& v) { o.visit(v); });
+  EXPECT_EQ(o.name, "base");
+  EXPECT_DOUBLE_EQ(o.lr, 0.2);
+  EXPECT_EQ(o.steps, 7);
+  EXPECT_EQ(o.model.layers, 4);
+  try {
+    Opt b;
+    read_config(load_config_tree((d / "bad.yaml").string()), [&](ConfigVisitor& v) { b.visit(v); });
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.yaml:3: unknown key model.layerz"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(load_config_tree((d / "missing.yaml").string()), Error);
+}
+
+TEST(ConfigIO, WrittenConfigReadsBackToTheSameValues) {
+  Opt o;
+  o.lr = 0.123456789;
+  o.tasks = {4, 5};
+  o.head = "discrete";
+  o.model.eps = 3e-6f;
+  std::string text = write_config([&](ConfigVisitor& v) { o.visit(v); });
+  Opt p;
+  read_config(parse_config_tree(text, "resolved.yaml"), [&](ConfigVisitor& v) { p.visit(v); });
+  EXPECT_DOUBLE_EQ(p.lr, o.lr);
+  EXPECT_EQ(p.tasks, o.tasks);
+  EXPECT_EQ(p.head, "discrete");
+  EXPECT_FLOAT_EQ(p.model.eps, 3e-6f);
+  std::string doc = describe_config([&](ConfigVisitor& v) { o.visit(v); });
+  EXPECT_NE(doc.find("train.lr (number"), std::string::npos);
+}

@@ -1,0 +1,152 @@
+#include "train/run_config.h"
+
+#include "core/check.h"
+
+namespace rynn::train {
+
+void DataConfig::visit(ConfigVisitor& v) {
+  v.field("path", path, "LIBERO .hdf5 file or directory, or LeRobot dataset directory");
+  v.choice("format", format, {"auto", "libero", "lerobot"}, "dataset format");
+  v.field("generate_suite", generate_suite, "sim suite to generate demos from when path holds no data");
+  v.field("tasks", tasks, "task ids to generate/keep (empty: all)");
+  v.field("demos", demos, "demos per task when generating", at_least(1));
+  v.field("render_res", render_res, "sim render resolution when generating", at_least(16));
+  v.field("image_size", image_size, "frames are resized to this square size", at_least(8));
+  v.field("val_fraction", val_fraction, "fraction of episodes held out", unit_interval());
+  v.field("split_seed", split_seed, "seed of the train/validation split");
+  v.field("no_op_filter", no_op_filter, "drop no-op steps (OpenVLA rule)");
+}
+
+void VqConfig::visit(ConfigVisitor& v) {
+  v.field("dir", dir, "tokenizer directory (empty: next to the data)");
+  v.field("grid", grid, "codes per image side", at_least(1));
+  v.field("codebook", codebook, "codebook entries", at_least(2));
+  v.field("code_dim", code_dim, "code vector size", at_least(1));
+  v.field("channels", channels, "base channel count", at_least(1));
+  v.field("channel_mult", channel_mult, "channel multiplier per resolution");
+  v.field("res_blocks", res_blocks, "ResNet blocks per resolution", at_least(0));
+  v.field("attention", attention, "attention block at the lowest resolution");
+  v.field("beta", beta, "commitment loss weight", non_negative());
+  v.field("l2_codes", l2_codes, "l2-normalised codes");
+  v.field("ema", ema, "EMA codebook updates");
+  v.field("restart_dead_codes", restart_dead_codes, "re-initialise unused codes from the batch");
+  v.field("perceptual_weight", perceptual_weight, "perceptual-feature loss weight", non_negative());
+  v.field("gan_weight", gan_weight, "PatchGAN hinge loss weight (0: off)", non_negative());
+  v.field("steps", steps, "training steps", at_least(1));
+  v.field("batch", batch, "frames per step", at_least(1));
+  v.field("lr", lr, "learning rate", positive());
+  v.field("val_every", val_every, "validation every n steps", at_least(1));
+  v.field("seed", seed, "initialisation and sampling seed");
+}
+
+void SequenceCfg::visit(ConfigVisitor& v) {
+  v.field("wrist", wrist, "wrist camera images in the samples");
+  v.field("state", state, "proprioceptive state block in VLA samples");
+  v.field("history", history, "M: frames per VLA sample", at_least(1));
+  v.field("chunk", chunk, "K: actions per chunk", at_least(1));
+  v.field("row_breaks", row_breaks, "row-break token after each row of image codes");
+  v.field("action_mask", action_mask, "action attention mask of Fig. 5b (false: causal)");
+  v.field("target_bin_centres", target_bin_centres, "L1 target = bin centres (reference) instead of raw actions");
+  v.field("text_vocab", text_vocab, "BPE vocabulary size", at_least(260));
+}
+
+void ModelConfig::visit(ConfigVisitor& v) {
+  v.field("d_model", d_model, "hidden size", at_least(8));
+  v.field("layers", layers, "decoder layers", at_least(1));
+  v.field("heads", heads, "attention heads", at_least(1));
+  v.field("ffn", ffn, "SwiGLU intermediate size", at_least(1));
+  v.choice("head", head, {"continuous", "discrete"}, "head used to act at evaluation");
+  v.field("alpha", alpha, "weight of the continuous L1 loss", non_negative());
+  v.field("image_weight", image_weight, "cross-entropy class weight of image-code ids", non_negative());
+  v.field("z_loss", z_loss, "z-loss coefficient", non_negative());
+  v.field("head_d", head_d, "Action Transformer width", at_least(8));
+  v.field("head_layers", head_layers, "Action Transformer layers", at_least(1));
+  v.field("head_heads", head_heads, "Action Transformer heads", at_least(1));
+  v.field("head_ffn", head_ffn, "Action Transformer FFN size", at_least(1));
+  v.field("head_dropout", head_dropout, "Action Transformer dropout", unit_interval());
+  v.choice("head_queries", head_queries, {"per_step", "per_scalar"}, "learnable queries: one per chunk step or per scalar");
+  v.field("dropout", dropout, "decoder dropout", unit_interval());
+}
+
+void OptimConfig::visit(ConfigVisitor& v) {
+  v.field("steps", steps, "optimizer steps", at_least(1));
+  v.field("batch", batch, "samples per step (global, over all MPI ranks)", at_least(1));
+  v.field("lr", lr, "peak learning rate", positive());
+  v.field("warmup", warmup, "linear warm-up steps", at_least(0));
+  v.choice("schedule", schedule, {"constant", "cosine"}, "learning-rate schedule after warm-up");
+  v.field("min_lr", min_lr, "final learning rate of the cosine schedule", non_negative());
+  v.field("weight_decay", weight_decay, "AdamW decoupled weight decay (not on norms, biases, embeddings)", non_negative());
+  v.field("beta1", beta1, "AdamW beta1", unit_interval());
+  v.field("beta2", beta2, "AdamW beta2", unit_interval());
+  v.field("clip", clip, "global gradient-norm clip (0: off)", non_negative());
+  v.field("wm_ratio", wm_ratio, "fraction of world-model samples (0.5 = the paper's 1:1 mix)", unit_interval());
+  v.field("action_weight", action_weight, "weight of the action-token cross-entropy", non_negative());
+  v.field("image_weight", image_weight, "weight of the image-token cross-entropy", non_negative());
+  v.field("log_every", log_every, "metrics.jsonl line every n steps", at_least(1));
+  v.field("ckpt_every", ckpt_every, "checkpoint every n steps", at_least(1));
+  v.field("keep_last", keep_last, "checkpoints kept", at_least(1));
+  v.field("max_bad_steps", max_bad_steps, "non-finite steps tolerated before stopping", at_least(0));
+  v.field("threads", threads, "threads (0: all cores)", at_least(0));
+  v.field("seed", seed, "initialisation and data-order seed");
+  v.field("init_from", init_from, "run directory to start from (its latest weights)");
+}
+
+void EvalConfig::visit(ConfigVisitor& v) {
+  v.field("suite", suite, "suite to evaluate (default: data.generate_suite)");
+  v.field("tasks", tasks, "task ids (empty: those trained on)");
+  v.field("trials", trials, "episodes per task", at_least(1));
+  v.field("wait_steps", wait_steps, "steps of [0,0,0,0,0,0,-1] before the policy acts", at_least(0));
+  v.field("replan", replan, "re-plan every n steps (0: execute each chunk open-loop)", at_least(0));
+  v.field("wm_episodes", wm_episodes, "held-out episodes for world-model metrics", at_least(0));
+  v.field("wm_steps", wm_steps, "frames rolled out per world-model episode", at_least(1));
+  v.field("videos", videos, "rollout videos written", at_least(0));
+  v.field("seed", seed, "evaluation seed");
+}
+
+void RunConfig::visit(ConfigVisitor& v) {
+  v.field("name", name, "run name: the run directory is <out_dir>/<name>");
+  v.field("out_dir", out_dir, "parent directory of runs");
+  v.section("data", "dataset and preprocessing", [&](ConfigVisitor& s) { data.visit(s); });
+  v.section("vq", "VQ-GAN image tokenizer", [&](ConfigVisitor& s) { vq.visit(s); });
+  v.section("sequence", "token sequences", [&](ConfigVisitor& s) { sequence.visit(s); });
+  v.section("model", "action-world model", [&](ConfigVisitor& s) { model.visit(s); });
+  v.section("train", "optimisation and logging", [&](ConfigVisitor& s) { train.visit(s); });
+  v.section("eval", "evaluation", [&](ConfigVisitor& s) { eval.visit(s); });
+}
+
+void RunConfig::validate(const std::string& where) const {
+  if (data.image_size % vq.grid != 0)
+    throw_error(where, ": vq.grid ", vq.grid, " must divide data.image_size ", data.image_size);
+  int64_t down = data.image_size / vq.grid, levels = 1;
+  while ((int64_t(1) << (levels - 1)) < down) ++levels;
+  if ((int64_t(1) << (levels - 1)) != down)
+    throw_error(where, ": data.image_size / vq.grid = ", down, " must be a power of two");
+  if ((int64_t)vq.channel_mult.size() != levels)
+    throw_error(where, ": vq.channel_mult needs ", levels, " entries for ", data.image_size, " px -> ", vq.grid,
+                " codes, got ", vq.channel_mult.size());
+  if (model.d_model % model.heads != 0)
+    throw_error(where, ": model.heads ", model.heads, " must divide model.d_model ", model.d_model);
+  if (model.head_d % model.head_heads != 0)
+    throw_error(where, ": model.head_heads must divide model.head_d");
+  if (name.empty() || name.find('/') != std::string::npos) throw_error(where, ": name must be a non-empty file name");
+}
+
+RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides) {
+  RunConfig c;
+  read_config(load_config_tree(path, overrides), [&](ConfigVisitor& v) { c.visit(v); });
+  c.validate(path);
+  return c;
+}
+
+RunConfig parse_run_config(const std::string& yaml, const std::string& name) {
+  RunConfig c;
+  read_config(parse_config_tree(yaml, name), [&](ConfigVisitor& v) { c.visit(v); });
+  c.validate(name);
+  return c;
+}
+
+std::string to_yaml(RunConfig c) {
+  return write_config([&](ConfigVisitor& v) { c.visit(v); });
+}
+
+}  // namespace rynn::train
