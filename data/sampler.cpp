@@ -115,22 +115,21 @@ Batch Sampler::build(int64_t step) const {
     if (s.kind == tok::SampleKind::kVla) b.action_dim = s.action_dim;
   if (b.action_dim == 0 && !eps_.empty()) b.action_dim = eps_[0].action_dim;
   b.ids = Tensor::empty({b.B, b.T}, DType::I64);
-  b.targets = Tensor::empty({b.B, b.T}, DType::I64);
-  b.target_kind = Tensor::zeros({b.B, b.T}, DType::U8);
+  b.labels = Tensor::empty({b.B, b.T}, DType::I64);
+  b.loss_kind = Tensor::zeros({b.B, b.T}, DType::I64);
   b.mask = Tensor::zeros({b.B, b.T, b.T}, DType::U8);
   b.action_target = Tensor::zeros({b.B, b.chunk, b.action_dim});
   int64_t* ids = b.ids.data_i64();
-  int64_t* tg = b.targets.data_i64();
-  uint8_t* tk = b.target_kind.data_u8();
+  int64_t* tg = b.labels.data_i64();
+  int64_t* tk = b.loss_kind.data_i64();
   uint8_t* mk = b.mask.data_u8();
   for (int64_t i = 0; i < b.B; ++i) {
     const tok::Sample& s = samples[i];
     const int64_t L = s.size(), T = b.T;
     for (int64_t p = 0; p < T; ++p) {
       ids[i * T + p] = p < L ? s.ids[p] : pad_;
-      int64_t nxt = p + 1;
-      tg[i * T + p] = nxt < L ? s.labels[nxt] : tok::kIgnoreLabel;
-      tk[i * T + p] = nxt < L && s.labels[nxt] != tok::kIgnoreLabel ? s.loss_kind[nxt] : 0;
+      tg[i * T + p] = p < L ? s.labels[p] : tok::kIgnoreLabel;
+      tk[i * T + p] = p < L && s.labels[p] != tok::kIgnoreLabel ? s.loss_kind[p] : 0;
     }
     auto m = tok::build_mask(s, s.kind == tok::SampleKind::kVla ? cfg_.vla_mask : tok::MaskKind::kCausal);
     uint8_t* bm = mk + i * T * T;

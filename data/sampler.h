@@ -43,13 +43,13 @@ struct SamplerConfig {
   std::vector<int32_t> wm_prompt;  // text ids of tok::kWmPrompt
 };
 
-// A padded batch, ready for the model. Targets are already shifted: position i is trained to predict
-// targets[i] (= the sample's labels[i+1]), with target_kind[i] saying which loss (tok::LossKind).
+// A padded batch, ready for the model. Labels are aligned with ids (Hugging Face convention, as the
+// samples): labels[i] is the target of the logits at position i-1; loss_kind[i] says which loss.
 struct Batch {
   int64_t B = 0, T = 0;
   Tensor ids;          // (B, T) I64, pad id after each sample's end
-  Tensor targets;      // (B, T) I64, -100 where unsupervised
-  Tensor target_kind;  // (B, T) U8
+  Tensor labels;       // (B, T) I64, -100 where unsupervised (and on padding)
+  Tensor loss_kind;    // (B, T) I64, tok::LossKind values
   Tensor mask;         // (B, T, T) U8, 1 = may attend
   std::vector<int32_t> length, prefix_len;  // per sample
   std::vector<uint8_t> is_vla;              // per sample

@@ -148,6 +148,14 @@ void BinTokenizer::save(const std::string& path) const {
 }
 
 BinTokenizer BinTokenizer::from_json(const json& j, const std::string& src) {
+  try {
+    return from_json_checked(j, src);
+  } catch (const json::exception& e) {  // a field of the wrong JSON type
+    throw_error(src, ": malformed bin statistics: ", e.what());
+  }
+}
+
+BinTokenizer BinTokenizer::from_json_checked(const json& j, const std::string& src) {
   if (!j.is_object()) throw_error(src, ": expected a JSON object");
   if (j.value("format", "") != "rynn.bins") throw_error(src, ": format: expected \"rynn.bins\"");
   if (j.value("version", 0) != 1) throw_error(src, ": version: expected 1");

@@ -72,6 +72,7 @@ class BinTokenizer {
   std::vector<float> normalised(const float* x, bool centres = false) const;
 
  private:
+  static BinTokenizer from_json_checked(const nlohmann::json& j, const std::string& source);
   BinStats stats_;
   int n_bins_;
   std::vector<double> edges_;  // linspace(-1, 1, n_bins)

@@ -228,6 +228,14 @@ Bpe Bpe::load(const std::string& path) {
 }
 
 Bpe Bpe::from_json(const json& j, const std::string& src) {
+  try {
+    return from_json_checked(j, src);
+  } catch (const json::exception& e) {  // a field of the wrong JSON type
+    throw_error(src, ": malformed tokenizer.json: ", e.what());
+  }
+}
+
+Bpe Bpe::from_json_checked(const json& j, const std::string& src) {
   if (!j.is_object()) throw_error(src, ": expected a JSON object (a tokenizer.json)");
   if (!j.contains("model") || !j["model"].is_object()) throw_error(src, ": model: missing (not a tokenizer.json)");
   const json& m = j["model"];

@@ -67,6 +67,7 @@ class Bpe {
     bool special;
   };
   static uint64_t pair_key(int32_t a, int32_t b) { return (uint64_t(uint32_t(a)) << 32) | uint32_t(b); }
+  static Bpe from_json_checked(const nlohmann::json& j, const std::string& source);
   void add_token(int32_t id, std::string bytes);
   void add_merge(int32_t left, int32_t right, int32_t merged);
   void encode_chunk(std::string_view chunk, std::vector<int32_t>* out) const;

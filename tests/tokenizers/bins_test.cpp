@@ -154,6 +154,11 @@ TEST(Bins, Errors) {
   EXPECT_NE(e.find("stats/action.json: action: dimension 1: max == min"), std::string::npos) << e;
   j["max"] = {1.0};
   EXPECT_NE(expect_error([&] { BinTokenizer::from_json(j, "s.json"); }).find("s.json"), std::string::npos);
+  {
+    json k = BinTokenizer(make_stats({0}, {1})).to_json();
+    k["name"] = 5;  // wrong JSON type: still a rynn::Error naming the file
+    EXPECT_NE(expect_error([&] { BinTokenizer::from_json(k, "t.json"); }).find("t.json: malformed"), std::string::npos);
+  }
   j.erase("min");
   EXPECT_NE(expect_error([&] { BinTokenizer::from_json(j, "s.json"); }).find("s.json: min"), std::string::npos);
   BinTokenizer tok(make_stats({0}, {1}));

@@ -95,7 +95,7 @@ TEST(Sampler, BackgroundThreadResumeAndRanksGiveTheSameStream) {
   }
 }
 
-TEST(Sampler, TargetsAreShiftedLabelsAndPaddingIsInert) {
+TEST(Sampler, LabelsAlignWithIdsAndPaddingIsInert) {
   Fixture f;
   int32_t pad = f.vocab.special(tok::Special::kPad);
   data::Sampler s(f.eps, *f.builder, pad, f.cfg());
@@ -103,12 +103,11 @@ TEST(Sampler, TargetsAreShiftedLabelsAndPaddingIsInert) {
   for (int64_t i = 0; i < b.B; ++i) {
     tok::Sample smp = s.sample(i);
     auto ids = b.ids.to_vector_i64();
-    auto tg = b.targets.to_vector_i64();
+    auto tg = b.labels.to_vector_i64();
     for (int64_t p = 0; p < b.T; ++p) {
       if (p < smp.size()) {
         EXPECT_EQ(ids[i * b.T + p], smp.ids[p]);
-        int64_t want = p + 1 < smp.size() ? smp.labels[p + 1] : -100;
-        EXPECT_EQ(tg[i * b.T + p], want);
+        EXPECT_EQ(tg[i * b.T + p], smp.labels[p]);
       } else {
         EXPECT_EQ(ids[i * b.T + p], pad);
         EXPECT_EQ(tg[i * b.T + p], -100);

@@ -1,0 +1,145 @@
+#include "train/dataset.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "core/check.h"
+#include "core/progress.h"
+#include "data/lerobot.h"
+#include "data/libero.h"
+#include "data/preprocess.h"
+#include "sim/env.h"
+#include "sim/expert.h"
+#include "sim/rollout.h"
+
+namespace rynn::train {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+data::Episode to_episode(const sim::EpisodeRecord& r, const std::string& instruction) {
+  data::Episode e;
+  e.instruction = instruction;
+  e.length = r.length;
+  if (r.length == 0) return e;
+  const sim::Observation& o0 = r.obs[0];
+  e.height = o0.height;
+  e.width = o0.width;
+  e.state_dim = (int)o0.state.size();
+  e.action_dim = (int)r.actions[0].size();
+  e.joint_dim = (int)o0.joint_states.size();
+  e.sim_state_dim = r.sim_states.empty() ? 0 : (int)r.sim_states[0].size();
+  for (int t = 0; t < r.length; ++t) {
+    const sim::Observation& o = r.obs[t];
+    e.front.insert(e.front.end(), o.front.begin(), o.front.end());
+    e.wrist.insert(e.wrist.end(), o.wrist.begin(), o.wrist.end());
+    e.state.insert(e.state.end(), o.state.begin(), o.state.end());
+    e.joint_states.insert(e.joint_states.end(), o.joint_states.begin(), o.joint_states.end());
+    e.actions.insert(e.actions.end(), r.actions[t].begin(), r.actions[t].end());
+    if (e.sim_state_dim) e.sim_states.insert(e.sim_states.end(), r.sim_states[t].begin(), r.sim_states[t].end());
+  }
+  return e;
+}
+
+}  // namespace
+
+std::vector<DemoGenTaskResult> generate_demos(const std::string& out_dir, const DemoGenOptions& opt) {
+  auto all = sim::tasks(opt.suite);  // rynn::Error for an unknown suite
+  std::vector<int64_t> ids = opt.tasks;
+  if (ids.empty())
+    for (auto& t : all) ids.push_back(t.id);
+  for (auto id : ids)
+    if (id < 0 || id >= (int64_t)all.size())
+      throw_error("suite ", opt.suite, ": no task ", id, " (tasks are 0..", all.size() - 1, ")");
+  fs::create_directories(out_dir);
+  std::vector<DemoGenTaskResult> results;
+  std::vector<data::Episode> lerobot_eps;
+  Progress bar("demos " + opt.suite, (int64_t)ids.size() * opt.demos);
+  int64_t done = 0;
+  for (auto id : ids) {
+    auto env = sim::Env::make(opt.suite, (int)id, (int)opt.res);
+    DemoGenTaskResult res;
+    res.task = id;
+    res.name = env->info().name;
+    res.instruction = env->info().instruction;
+    std::vector<data::Episode> eps;
+    for (int init = 0; (int64_t)eps.size() < opt.demos && init < sim::kNumInitStates; ++init) {
+      auto expert = sim::make_panda_expert(*env, opt.seed * 1000003ULL + (uint64_t)id * 101 + (uint64_t)init);
+      if (env->info().action_dim != 7) expert = sim::make_so100_expert(*env, opt.seed * 1000003ULL + id * 101 + init);
+      sim::EpisodeRecord r = sim::run_episode(*env, *expert, init);
+      ++res.attempts;
+      if (!r.success) continue;
+      ++res.successes;
+      res.frames += r.length;
+      eps.push_back(to_episode(r, res.instruction));
+      if (!opt.quiet) bar.update(++done, res.name);
+    }
+    if (opt.format == "libero") {
+      res.file = (fs::path(out_dir) / (res.name + "_demo.hdf5")).string();
+      data::write_libero(res.file, eps, {"rynn_" + opt.suite, res.name, res.name + ".bddl"});
+    } else {
+      for (auto& e : eps) lerobot_eps.push_back(std::move(e));
+    }
+    results.push_back(res);
+  }
+  if (opt.format == "lerobot") {
+    data::write_lerobot(out_dir, lerobot_eps, sim::kControlHz, "rynn_" + opt.suite);
+    for (auto& r : results) r.file = out_dir;
+  }
+  if (!opt.quiet) bar.finish();
+  return results;
+}
+
+bool dataset_present(const std::string& path) {
+  if (!fs::exists(path)) return false;
+  if (fs::exists(fs::path(path) / "meta" / "info.json")) return true;
+  try {
+    return !data::libero_files(path).empty();
+  } catch (const Error&) {
+    return false;
+  }
+}
+
+void ensure_dataset(const DataConfig& cfg, const std::string& where) {
+  if (dataset_present(cfg.path)) return;
+  if (cfg.generate_suite.empty())
+    throw_error(where, ": data.path: ", cfg.path, " holds no LIBERO or LeRobot dataset (set data.generate_suite to make one)");
+  std::fprintf(stderr, "data: %s is empty; generating %lld demos per task of suite %s\n", cfg.path.c_str(),
+               (long long)cfg.demos, cfg.generate_suite.c_str());
+  DemoGenOptions opt;
+  opt.suite = cfg.generate_suite;
+  opt.tasks = cfg.tasks;
+  opt.demos = cfg.demos;
+  opt.res = cfg.render_res;
+  opt.seed = (uint64_t)cfg.split_seed;
+  opt.format = cfg.format == "lerobot" ? "lerobot" : "libero";
+  // Generate into a temporary directory and rename: an interrupted generation leaves no half dataset.
+  std::string tmp = cfg.path + ".partial";
+  fs::remove_all(tmp);
+  generate_demos(tmp, opt);
+  fs::create_directories(fs::path(cfg.path).parent_path().empty() ? "." : fs::path(cfg.path).parent_path());
+  fs::remove_all(cfg.path);
+  fs::rename(tmp, cfg.path);
+}
+
+std::vector<data::Episode> load_episodes(const DataConfig& cfg) {
+  std::vector<data::Episode> eps;
+  bool lerobot = cfg.format == "lerobot" || (cfg.format == "auto" && fs::exists(fs::path(cfg.path) / "meta" / "info.json"));
+  if (lerobot) {
+    data::LerobotDataset ds(cfg.path);
+    for (size_t i = 0; i < ds.num_episodes(); ++i) eps.push_back(ds.episode(i));
+  } else {
+    for (auto& f : data::libero_files(cfg.path))
+      for (auto& e : data::read_libero(f)) eps.push_back(std::move(e));
+  }
+  if (eps.empty()) throw_error(cfg.path, ": no episodes");
+  for (auto& e : eps) {
+    if (cfg.no_op_filter && e.action_dim == 7) e = data::no_op_filter(e);
+    if (e.height != cfg.image_size || e.width != cfg.image_size)
+      e = data::resize(e, (int)cfg.image_size, (int)cfg.image_size);
+  }
+  return eps;
+}
+
+}  // namespace rynn::train

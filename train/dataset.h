@@ -1,0 +1,37 @@
+#pragma once
+// Where a run's episodes come from: a LIBERO file/directory or a LeRobot dataset, made with the sim on first
+// use when the config says so; then the preprocessing every run applies (no-op filter, resize).
+#include <string>
+#include <vector>
+
+#include "data/episode.h"
+#include "train/run_config.h"
+
+namespace rynn::train {
+
+struct DemoGenOptions {
+  std::string suite;
+  std::vector<int64_t> tasks;  // empty: all
+  int64_t demos = 10;          // successful demos kept per task
+  int64_t res = 128;
+  uint64_t seed = 0;
+  std::string format = "libero";  // libero | lerobot
+  bool quiet = false;
+};
+struct DemoGenTaskResult {
+  int64_t task = 0;
+  std::string name, instruction, file;
+  int64_t attempts = 0, successes = 0, frames = 0;
+};
+// Runs the suite's scripted expert from the fixed initial states 0, 1, 2, ... until `demos` successful
+// episodes per task, and writes one LIBERO file per task (<task_name>_demo.hdf5) or one LeRobot dataset.
+std::vector<DemoGenTaskResult> generate_demos(const std::string& out_dir, const DemoGenOptions& opt);
+
+// True when `path` holds a dataset (a LIBERO file, a directory of them, or a LeRobot dataset).
+bool dataset_present(const std::string& path);
+// Generates the config's dataset when it is missing and data.generate_suite is set.
+void ensure_dataset(const DataConfig& cfg, const std::string& where);
+// Reads every episode (images included), applies the no-op filter (if on) and resizes to image_size.
+std::vector<data::Episode> load_episodes(const DataConfig& cfg);
+
+}  // namespace rynn::train
