@@ -66,6 +66,16 @@ class Model(nn.Module):
         return s.head(rms(x, s.norm))
 
 
+def cpu_ms():
+    r = resource.getrusage(resource.RUSAGE_SELF)
+    return (r.ru_utime + r.ru_stime) * 1000
+
+
+def median(v):
+    v, n = sorted(v), len(v)
+    return v[n // 2] if n % 2 else 0.5 * (v[n // 2 - 1] + v[n // 2])
+
+
 def main():
     p = argparse.ArgumentParser()
     for k, v in dict(d=256, layers=6, heads=8, ffn=688, vocab=4096, seq=352, batch=8, threads=0, steps=5,
@@ -85,9 +95,9 @@ def main():
     ang = torch.cat([ang, ang], -1)
     cos, sin = ang.cos(), ang.sin()
     mask = torch.ones(T, T, dtype=torch.bool).tril()
-    times, first = [], None
+    times, cpu, first = [], [], None
     for s in range(a.warmup + a.steps):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), cpu_ms()
         opt.zero_grad(set_to_none=True)
         loss = F.cross_entropy(m(inp, cos, sin, mask).reshape(B * T, a.vocab), tgt)
         loss.backward()
@@ -96,12 +106,11 @@ def main():
         first = loss.item() if first is None else first
         if s >= a.warmup:
             times.append(dt)
+            cpu.append(cpu_ms() - c0)
         print(f"step {s}: {dt:.1f} ms, loss {loss.item():.4f}", file=sys.stderr)
-    times.sort()
-    n = len(times)
-    med = times[n // 2] if n % 2 else 0.5 * (times[n // 2 - 1] + times[n // 2])
+    med = median(times)
     print(json.dumps(dict(step_ms_median=med, tokens_per_s=B * T / (med / 1000),
-                          peak_rss_mb=resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
+                          cpu_ms_median=median(cpu), peak_rss_mb=resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
                           params=sum(p.numel() for p in m.parameters()), loss_first=first, loss_last=loss.item(),
                           threads=torch.get_num_threads())))
 

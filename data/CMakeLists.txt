@@ -11,6 +11,9 @@ file(GLOB RYNN_DATA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp 
 set(RYNN_DATA_DEPS rynn_core ${OpenCV_LIBS} ${HDF5_C_LIBRARIES} PkgConfig::RYNN_ZSTD ${RYNN_SNAPPY_LIB})
 if(TARGET rynn_tokenizers)
   list(APPEND RYNN_DATA_DEPS rynn_tokenizers)
+else()
+  # The VLA/WM sampler needs the tokenizers; without them (RYNN_ONLY) the file readers still build.
+  list(FILTER RYNN_DATA_SOURCES EXCLUDE REGEX "/sampler[^/]*\\.cpp$")
 endif()
 rynn_library(rynn_data SOURCES ${RYNN_DATA_SOURCES} DEPS ${RYNN_DATA_DEPS})
 target_include_directories(rynn_data SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})

@@ -268,19 +268,31 @@ Episode LerobotDataset::episode(size_t i, bool with_video) const {
   const std::string data_abs = (fs::path(dir_) / data_file).string();
   if (!fs::is_regular_file(data_abs)) throw_error(data_abs, ": missing data file for episode ", r.index);
   parquet::ParquetFile pf(data_abs);
-  auto ep_col = pf.read_ints("episode_index");
   int sd = state_dim_, ad = action_dim_;
-  auto state = pf.read_float_rows("observation.state", &sd);
-  auto action = pf.read_float_rows("action", &ad);
-  if (sd != state_dim_) throw_error(data_abs, ": observation.state: ", sd, " values per row, info.json says ", state_dim_);
-  if (ad != action_dim_) throw_error(data_abs, ": action: ", ad, " values per row, info.json says ", action_dim_);
-  std::vector<int64_t> frame_idx = pf.has_column("frame_index") ? pf.read_ints("frame_index") : std::vector<int64_t>();
-  for (size_t row = 0; row < ep_col.size(); ++row) {
-    if (ep_col[row] != r.index) continue;
-    if (!frame_idx.empty() && frame_idx[row] != int64_t(e.state.size() / sd))
-      throw_error(data_abs, ": frame_index: row ", row, " is ", frame_idx[row], ", expected ", e.state.size() / sd);
-    e.state.insert(e.state.end(), state.begin() + row * sd, state.begin() + (row + 1) * sd);
-    e.actions.insert(e.actions.end(), action.begin() + row * ad, action.begin() + (row + 1) * ad);
+  // Row group by row group; in v3.0 files (many episodes) only the groups whose `index` range overlaps
+  // [from_index, to_index) are decoded, so memory stays at one row group whatever the file size.
+  const bool by_index = version_ == "v3.0" && pf.has_column("index");
+  const bool has_frame = pf.has_column("frame_index");
+  for (int g = 0; g < pf.num_row_groups(); ++g) {
+    if (by_index) {
+      auto idx = pf.read_ints("index", g);
+      bool overlap = false;
+      for (int64_t v : idx) overlap |= (v >= r.from_index && v < r.to_index);
+      if (!overlap) continue;
+    }
+    auto ep_col = pf.read_ints("episode_index", g);
+    auto state = pf.read_float_rows("observation.state", &sd, g);
+    auto action = pf.read_float_rows("action", &ad, g);
+    if (sd != state_dim_) throw_error(data_abs, ": observation.state: ", sd, " values per row, info.json says ", state_dim_);
+    if (ad != action_dim_) throw_error(data_abs, ": action: ", ad, " values per row, info.json says ", action_dim_);
+    std::vector<int64_t> frame_idx = has_frame ? pf.read_ints("frame_index", g) : std::vector<int64_t>();
+    for (size_t row = 0; row < ep_col.size(); ++row) {
+      if (ep_col[row] != r.index) continue;
+      if (!frame_idx.empty() && frame_idx[row] != int64_t(e.state.size() / sd))
+        throw_error(data_abs, ": frame_index: row ", row, " is ", frame_idx[row], ", expected ", e.state.size() / sd);
+      e.state.insert(e.state.end(), state.begin() + row * sd, state.begin() + (row + 1) * sd);
+      e.actions.insert(e.actions.end(), action.begin() + row * ad, action.begin() + (row + 1) * ad);
+    }
   }
   const int64_t rows = int64_t(e.actions.size() / std::max(ad, 1));
   if (rows != r.length)

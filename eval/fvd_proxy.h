@@ -10,8 +10,10 @@
 //   motion, averaged over consecutive frame pairs (21):
 //     per scale s (3 x 7): mean |F_{t+1} - F_t| of L, RG, BY; mean Gabor energy of the frame difference
 //                          per orientation (Gabor is linear: the energy of dEven, dOdd).
-// The motion half is what makes frame shuffling, flicker and frame-wise noise visible (appearance
-// statistics alone are blind to frame order). Clips need at least 2 frames.
+// The std, energies and motion statistics enter as log(v + 1e-3): corruptions change them by factors, and
+// in linear units their shifts drown in the between-scene variance of the colour means. The motion half
+// is what makes frame shuffling, flicker and frame-wise noise visible (appearance statistics alone are
+// blind to frame order). Clips need at least 2 frames (of at least 4x4 pixels).
 #include <Eigen/Core>
 #include <string>
 #include <vector>

@@ -64,7 +64,12 @@ std::vector<int64_t> parse_shape(const std::string& path, const std::string& tup
 NpyArray read_npy(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw_error(path, ": cannot open file");
-  std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  if (f.bad()) throw_error(path, ": read error");
+  return parse_npy(bytes, path);
+}
+
+NpyArray parse_npy(const std::string& bytes, const std::string& path) {
   if (bytes.size() < 10 || bytes.compare(0, 6, kMagic, 6) != 0) throw_error(path, ": not a .npy file (bad magic)");
   const int major = uint8_t(bytes[6]);
   size_t header_len, offset;

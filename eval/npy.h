@@ -18,6 +18,8 @@ struct NpyArray {
 };
 
 NpyArray read_npy(const std::string& path);
+// The same on the bytes of a file; `name` is used in error messages.
+NpyArray parse_npy(const std::string& bytes, const std::string& name);
 
 // A rank-2 array as an N x D matrix (rows = samples); other ranks are an error naming the file.
 Eigen::MatrixXd read_npy_matrix(const std::string& path);

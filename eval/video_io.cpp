@@ -1,7 +1,9 @@
 #include "eval/video_io.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 #include <vector>
@@ -42,7 +44,24 @@ Clip read_frame_folder(const std::string& dir) {
   return clip;
 }
 
+// Checks the container signature first, so that a file that is not a video gets one clear error instead
+// of FFmpeg's log lines: MP4/MOV ("ftyp" box; also "moov"/"mdat"/"free"/"wide" first boxes), AVI ("RIFF"),
+// Matroska/WebM (EBML 1A 45 DF A3).
+void check_signature(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw_error(path, ": cannot open file");
+  char b[12] = {};
+  f.read(b, sizeof b);
+  const std::string box(b + 4, 4);
+  const bool mp4 = f.gcount() >= 8 && (box == "ftyp" || box == "moov" || box == "mdat" || box == "free" || box == "wide");
+  const bool avi = f.gcount() >= 4 && std::string(b, 4) == "RIFF";
+  const bool mkv = f.gcount() >= 4 && uint8_t(b[0]) == 0x1a && uint8_t(b[1]) == 0x45 && uint8_t(b[2]) == 0xdf &&
+                   uint8_t(b[3]) == 0xa3;
+  if (!mp4 && !avi && !mkv) throw_error(path, ": not a readable video (no MP4, AVI or Matroska signature)");
+}
+
 Clip read_video_file(const std::string& path) {
+  check_signature(path);
   cv::VideoCapture cap;
   try {
     cap.open(path, cv::CAP_FFMPEG);
@@ -94,6 +113,40 @@ std::map<std::string, std::string> list_videos(const std::string& dir) {
   if (ec) throw_error(dir, ": cannot list directory (", ec.message(), ")");
   if (out.empty()) throw_error(dir, ": no videos (.mp4 files or folders of .png frames)");
   return out;
+}
+
+void write_mp4(const std::string& path, const Clip& clip, double fps) {
+  RYNN_CHECK(!clip.empty()) << "write_mp4: " << path << ": no frames";
+  const int h = clip[0].h, w = clip[0].w;
+  cv::VideoWriter vw;
+  try {
+    vw.open(path, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, cv::Size(w, h));
+  } catch (const cv::Exception& e) {
+    throw_error(path, ": cannot write video (", e.what(), ")");
+  }
+  if (!vw.isOpened()) throw_error(path, ": cannot write video (FFmpeg could not open it for writing)");
+  cv::Mat bgr(h, w, CV_8UC3);
+  for (const Image& img : clip) {
+    RYNN_CHECK(img.h == h && img.w == w && img.c == 3) << "write_mp4: frame " << img.size_str();
+    for (int y = 0; y < h; ++y) {
+      uint8_t* row = bgr.ptr<uint8_t>(y);
+      for (int x = 0; x < w; ++x)
+        for (int c = 0; c < 3; ++c) row[x * 3 + 2 - c] = uint8_t(std::clamp(img.at(y, x, c), 0.f, 1.f) * 255.f + 0.5f);
+    }
+    vw.write(bgr);
+  }
+  vw.release();
+}
+
+void write_frame_folder(const std::string& dir, const Clip& clip) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw_error(dir, ": cannot create folder (", ec.message(), ")");
+  for (size_t t = 0; t < clip.size(); ++t) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05zu.png", t);
+    save_png((fs::path(dir) / name).string(), clip[t]);
+  }
 }
 
 }  // namespace rynn::eval

@@ -17,4 +17,10 @@ Clip read_video(const std::string& path);
 // entries with the same name are a rynn::Error.
 std::map<std::string, std::string> list_videos(const std::string& dir);
 
+// Writes an RGB clip as MPEG-4 part 2 ('mp4v') in an .mp4 container (lossy). Sizes must agree.
+void write_mp4(const std::string& path, const Clip& clip, double fps = 10.0);
+
+// Writes the frames as <dir>/frame_00000.png, ... (dir is created).
+void write_frame_folder(const std::string& dir, const Clip& clip);
+
 }  // namespace rynn::eval

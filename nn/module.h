@@ -36,10 +36,12 @@ class Module {
   void eval() { train(false); }
   bool training() const { return training_; }
 
+ // Registers a child (owned elsewhere, usually by the parent) under `name`.
+  void register_module(const std::string& name, Module& child);
+
  protected:
   // Registers `t` as a trainable leaf (requires_grad) and returns it.
   Tensor register_parameter(const std::string& name, Tensor t);
-  void register_module(const std::string& name, Module& child);
 
  private:
   void collect(const std::string& prefix, std::vector<std::pair<std::string, Tensor>>& out) const;

@@ -31,6 +31,7 @@ Tensor SelfAttention::forward(const Tensor& x, const Tensor& positions, const Te
                               KVCache::Layer* cache) const {
   int64_t B = x.size(0), T = x.size(1);
   // (B, T, H*Dh) -> (B, T, H, Dh): QK-norm over Dh with per-head affine, then (B, H, T, Dh) for RoPE/attention.
+  // (A fused q/k/v GEMM on concatenated weights measured no faster here and held more memory.)
   Tensor q = reshape(q_proj.forward(x), {B, T, heads, head_dim});
   Tensor k = reshape(k_proj.forward(x), {B, T, heads, head_dim});
   Tensor v = reshape(v_proj.forward(x), {B, T, heads, head_dim});

@@ -143,6 +143,7 @@ void Env::layout(int init_index) {
   }
   diverged_ = false;
   for (int k = 0; k < 100; ++k) physics_step();
+  mj_forward(m, d);
   RYNN_CHECK(!diverged_) << def_.suite << "/" << def_.name << " init " << init_index << " diverged while settling";
   for (int k = 0; k < m->nv; ++k) d->qvel[k] = 0;
   d->time = 0;
@@ -159,8 +160,15 @@ std::vector<double> Env::init_state(int i) {
   return init_cache_[i];
 }
 
-Observation Env::reset(int init_index) {
-  std::vector<double> s = init_state(init_index);
+Observation Env::reset(int init_index) { return reset_to(init_state(init_index), init_index); }
+
+Observation Env::reset_demo(int k) {
+  if (k < 0) throw_error("sim: demo initial state ", k, " must be >= 0");
+  layout(kNumInitStates + k);
+  return reset_to(sim_state(), kNumInitStates + k);
+}
+
+Observation Env::reset_to(const std::vector<double>& s, int init_index) {
   set_sim_state(s);
   init_ = init_index;
   t_ = 0;
@@ -180,8 +188,8 @@ Observation Env::reset(int init_index) {
       d->ctrl[i] = so_target_[i];
     }
   }
-  distractor_start_.clear();
-  for (const auto& n : def_.distractors) distractor_start_.push_back(body_pos(n));
+  start_.clear();
+  for (const auto& o : def_.objects) start_.push_back(body_pos(o.name));
   last_ = observe();
   return last_;
 }
@@ -196,10 +204,12 @@ void Env::fail(const std::string& why) {
 void Env::physics_step() {
   mjModel* m = m_.get();
   mjData* d = d_.get();
-  if (osc_) osc_->apply(m, d);
   const int bad_before = d->warning[mjWARN_BADQACC].number + d->warning[mjWARN_BADQPOS].number +
                          d->warning[mjWARN_BADQVEL].number;
-  mj_step(m, d);
+  // Split step: kinematics and dynamics of the current state, then the controller, then integration.
+  mj_step1(m, d);
+  if (osc_) osc_->apply(m, d);
+  mj_step2(m, d);
   const int bad_after = d->warning[mjWARN_BADQACC].number + d->warning[mjWARN_BADQPOS].number +
                         d->warning[mjWARN_BADQVEL].number;
   bool finite = true;
@@ -240,6 +250,7 @@ Observation Env::step(const std::vector<float>& action) {
   for (int k = 0; k < kSubsteps && !diverged_; ++k) physics_step();
   ++t_;
   if (diverged_) return last_;
+  mj_forward(m, d);  // positions of bodies and sites for the integrated state (mj_step2 leaves them one step old)
   check_latches();
   last_ = observe();
   return last_;
@@ -279,9 +290,9 @@ Observation Env::observe() {
 
 bool Env::success() const {
   if (diverged_ || init_ < 0) return false;
-  for (size_t i = 0; i < def_.distractors.size(); ++i) {
-    auto p = body_pos(def_.distractors[i]);
-    if (std::hypot(p[0] - distractor_start_[i][0], p[1] - distractor_start_[i][1]) > 0.02) return false;
+  for (const auto& n : def_.distractors) {
+    auto p = body_pos(n), p0 = start_pos(n);
+    if (std::hypot(p[0] - p0[0], p[1] - p0[1]) > 0.02) return false;
   }
   for (const auto& g : def_.goals)
     if (!goal_met(*this, g)) return false;
@@ -306,6 +317,12 @@ std::array<double, 9> Env::eef_mat() const {
   std::array<double, 9> r;
   std::copy(d_->site_xmat + 9 * grip_site_, d_->site_xmat + 9 * grip_site_ + 9, r.begin());
   return r;
+}
+std::array<double, 3> Env::start_pos(const std::string& b) const {
+  for (size_t i = 0; i < def_.objects.size() && i < start_.size(); ++i)
+    if (def_.objects[i].name == b) return start_[i];
+  RYNN_CHECK(false) << "no start position of '" << b << "' (reset first)";
+  return {};
 }
 bool Env::button_pressed(const std::string& n) const {
   return std::find(latched_.begin(), latched_.end(), n) != latched_.end();

@@ -41,7 +41,9 @@ class Env {
 
   const TaskInfo& info() const { return info_; }
   const TaskDef& def() const { return def_; }
-  Observation reset(int init_index);                   // 0..49
+  Observation reset(int init_index);                   // 0..49: the fixed evaluation initial states
+  // Training demos: initial state 50 + k, drawn like the others but never one of the 50 evaluation states.
+  Observation reset_demo(int k);
   Observation step(const std::vector<float>& action);  // after divergence: no-op, returns the last obs
   Observation observe();                               // current observation (renders)
   bool success() const;
@@ -66,11 +68,13 @@ class Env {
   std::array<double, 3> eef_pos() const;
   std::array<double, 9> eef_mat() const;  // row-major world rotation of the grip site
   bool button_pressed(const std::string& name) const;
+  std::array<double, 3> start_pos(const std::string& body) const;  // position at reset
   int res() const { return res_; }
 
  private:
   Env(TaskDef def, int id, int res);
   void layout(int init_index);   // places objects for initial state i (deterministic)
+  Observation reset_to(const std::vector<double>& state, int index);
   void physics_step();           // one 2 ms step with the controller; detects divergence
   void check_latches();
   void fail(const std::string& why);
@@ -85,7 +89,7 @@ class Env {
   std::unique_ptr<OscController> osc_;
   std::vector<std::vector<double>> init_cache_;  // lazily computed initial states
   std::vector<std::string> latched_;             // buttons pressed so far this episode
-  std::vector<std::array<double, 3>> distractor_start_;
+  std::vector<std::array<double, 3>> start_;  // every object's position at reset (TaskDef order)
   std::vector<double> so_target_;                // SO100: current joint targets
   int cam_front_ = -1, cam_wrist_ = -1, grip_site_ = -1;
   int t_ = 0, init_ = -1;

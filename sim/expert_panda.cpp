@@ -129,7 +129,18 @@ class PandaExpert : public Policy {
       case Goal::kInside: plan_pick_place(find_object(t, g.obj), find_object(t, g.ref), g); break;
       case Goal::kDrawerOpen: plan_drawer(find_object(t, g.ref), g.value); break;
       case Goal::kButtonPressed: plan_button(find_object(t, g.ref)); break;
-      case Goal::kPushedPastX: plan_push(find_object(t, g.obj), g.value); break;
+      case Goal::kPushedForward: plan_push(find_object(t, g.obj), env_.start_pos(g.obj)[0] + g.value); break;
+    }
+    // Rise first when low (the home pose is only 9 cm above the table): moving sideways at that height
+    // would sweep the fingers through tall objects.
+    const Vec3 p = env_.eef_pos();
+    if (!wps_.empty() && p[2] < wps_.front().pos[2] - 0.03) {
+      Waypoint up = wps_.front();
+      up.pos = {p[0], p[1], wps_.front().pos[2]};
+      up.tol = 0.02;
+      up.hold = 0;
+      up.check_lift = false;
+      wps_.insert(wps_.begin(), up);
     }
   }
 
@@ -182,7 +193,7 @@ class PandaExpert : public Policy {
 
   void plan_button(const ObjectDef& b) {
     const Vec3 p = env_.body_pos(b.name);
-    const double top = p[2] + top_offset(b) - half_height(b);  // body origin is the base's centre
+    const double top = p[2] + top_offset(b);  // body origin is the base's centre
     const double x = p[0] + jit(), y = p[1] + jit();
     // The pads reach 2.2 cm below the grip site: press the cap down by about 1.4 cm.
     wps_.push_back({{x, y, top + 0.022 + 0.06}, 0, 1, 0.008, 2, 60});
@@ -193,13 +204,14 @@ class PandaExpert : public Policy {
   void plan_push(const ObjectDef& o, double x_goal) {
     const Vec3 p = env_.body_pos(o.name);
     const double r = footprint_radius(o);
+    // Closed fingers (yaw 0: 2.2 cm deep in x), pads 5 mm above the table, start 4.5 cm behind the object.
     const double z = kTableZ + 0.027, y = p[1] + jit();
-    const double x0 = p[0] - r - 0.03;
-    const double x1 = x_goal + 0.05 - r - 0.011;
-    wps_.push_back({{x0, y, kTableZ + 0.1}, M_PI / 2, 1, 0.01, 2, 60});
-    wps_.push_back({{x0, y, z}, M_PI / 2, 1, 0.006, 2, 40, 0.6});
-    wps_.push_back({{x1, y, z}, M_PI / 2, 1, 0.01, 2, 80, 0.4});
-    wps_.push_back({{x1 - 0.03, y, kTableZ + 0.12}, M_PI / 2, 1, 0.02, 0, 30});
+    const double x0 = p[0] - r - 0.045;
+    const double x1 = x_goal + 0.03 - r - 0.011;
+    wps_.push_back({{x0, y, kTableZ + 0.1}, 0, 1, 0.01, 2, 60});
+    wps_.push_back({{x0, y, z}, 0, 1, 0.006, 2, 40, 0.6});
+    wps_.push_back({{x1, y, z}, 0, 1, 0.01, 2, 80, 0.4});
+    wps_.push_back({{x1 - 0.03, y, kTableZ + 0.12}, 0, 1, 0.02, 0, 30});
   }
 
   const Env& env_;

@@ -49,7 +49,7 @@ bool goal_met(const Env& env, const Goal& g) {
     case Goal::kInside: return inside(env, find_object(t, g.obj), find_object(t, g.ref));
     case Goal::kDrawerOpen: return env.joint_qpos(g.ref + "_slide") >= g.value;
     case Goal::kButtonPressed: return env.button_pressed(g.ref);
-    case Goal::kPushedPastX: return env.body_pos(g.obj)[0] > g.value;
+    case Goal::kPushedForward: return env.body_pos(g.obj)[0] - env.start_pos(g.obj)[0] > g.value;
   }
   return false;
 }
@@ -60,7 +60,7 @@ std::string describe(const Goal& g) {
     case Goal::kInside: return "inside(" + g.obj + ", " + g.ref + ")";
     case Goal::kDrawerOpen: return "open(" + g.ref + ")";
     case Goal::kButtonPressed: return "pressed(" + g.ref + ")";
-    case Goal::kPushedPastX: return "past_x(" + g.obj + ")";
+    case Goal::kPushedForward: return "pushed(" + g.obj + ")";
   }
   return "?";
 }

@@ -6,7 +6,7 @@ EpisodeRecord run_episode(Env& env, Policy& policy, int init_index, const Rollou
   EpisodeRecord r;
   r.init_index = init_index;
   policy.reset();
-  Observation obs = env.reset(init_index);
+  Observation obs = opt.demo_init ? env.reset_demo(init_index) : env.reset(init_index);
   r.init_state = env.sim_state();
   const bool panda = env.info().action_dim == 7;
   for (int k = 0; k < opt.wait_steps && !env.diverged(); ++k) {

@@ -21,6 +21,7 @@ struct RolloutOptions {
   bool record = true;
   int wait_steps = 0;        // LIBERO evaluation: first steps send [0,0,0,0,0,0,-1] (not recorded)
   bool stop_on_success = true;
+  bool demo_init = false;    // start from Env::reset_demo(init_index) instead of evaluation state init_index
 };
 
 // Resets env to init_index and runs policy until success, divergence or max_steps (+ wait_steps).

@@ -29,10 +29,17 @@ std::string object_xml(const ObjectDef& o) {
     case Shape::kBox:
       s += geom_box(o.name + "_g", {0, 0, 0}, {o.size[0], o.size[1], o.size[2]}, o.rgba, mass);
       break;
-    case Shape::kCylinder:
+    case Shape::kCylinder: {
+      // MuJoCo 2.2 collides cylinders through its general convex solver with a single contact point, which
+      // makes flat things wobble and slide; collide as an octagonal prism (two boxes, hidden group 3) instead.
       s += "<geom name=\"" + o.name + "_g\" type=\"cylinder\" size=\"" + num(o.size[0]) + " " + num(o.size[1]) +
-           "\" rgba=\"" + rgba(o.rgba) + "\" " + mass + "/>";
+           "\" rgba=\"" + rgba(o.rgba) + "\" contype=\"0\" conaffinity=\"0\" mass=\"0\"/>";
+      const double a = 0.86 * o.size[0];
+      const std::string half = "mass=\"" + num((o.movable ? o.mass : 1.0) / 2) + "\" group=\"3\"";
+      s += geom_box(o.name + "_c0", {0, 0, 0}, {a, a, o.size[1]}, o.rgba, half);
+      s += geom_box(o.name + "_c1", {0, 0, 0}, {a, a, o.size[1]}, o.rgba, half + " quat=\"0.9238795 0 0 0.3826834\"");
       break;
+    }
     case Shape::kBasket: {
       // Origin at the centre of the basket's bottom; floor 1 cm thick, walls 0.6 cm.
       const double ix = o.size[0], iy = o.size[1], wh = o.size[2], t = 0.006, f = 0.01;
@@ -71,12 +78,12 @@ std::string object_xml(const ObjectDef& o) {
     case Shape::kButton: {
       const double r = o.size[0], hb = o.size[1];
       s += "<geom name=\"" + o.name + "_base\" type=\"cylinder\" size=\"" + num(r) + " " + num(hb) +
-           "\" rgba=\"0.3 0.3 0.3 1\"/>";
+           "\" rgba=\"0.3 0.3 0.3 1\" contype=\"2\" conaffinity=\"2\"/>";
       s += "<body name=\"" + o.name + "_cap\" pos=\"0 0 " + num(hb + 0.012) + "\">";
       s += "<joint name=\"" + o.name + "_press\" type=\"slide\" axis=\"0 0 1\" range=\"-0.014 0\" stiffness=\"150\" "
            "springref=\"0\" damping=\"3\"/>";
       s += "<geom name=\"" + o.name + "_cap_g\" type=\"cylinder\" size=\"" + num(r * 0.6) + " 0.012\" rgba=\"" +
-           rgba(o.rgba) + "\" mass=\"0.02\"/>";
+           rgba(o.rgba) + "\" mass=\"0.02\" contype=\"1\" conaffinity=\"1\"/>";
       s += "</body>";
       break;
     }
@@ -97,9 +104,9 @@ std::string scene_xml(const TaskDef& task, int res) {
   s += "<visual><global offwidth=\"" + std::to_string(res) + "\" offheight=\"" + std::to_string(res) +
        "\"/><quality shadowsize=\"0\"/><map znear=\"0.01\"/><headlight ambient=\"0.35 0.35 0.35\" "
        "diffuse=\"0.5 0.5 0.5\"/></visual>\n";
-  s += "<default><geom condim=\"4\" friction=\"1 0.01 0.0001\" solref=\"0.01 1\"/>"
+  s += "<default><geom condim=\"4\" friction=\"1 0.01 0.0001\" solref=\"0.01 1\" contype=\"3\" conaffinity=\"3\"/>"
        "<default class=\"panda_vis\"><geom contype=\"0\" conaffinity=\"0\" group=\"1\"/></default>"
-       "<default class=\"panda_col\"><geom contype=\"1\" conaffinity=\"1\"/></default></default>\n";
+       "<default class=\"panda_col\"><geom contype=\"3\" conaffinity=\"3\"/></default></default>\n";
   s += "<worldbody>\n";
   s += "<light directional=\"true\" pos=\"0.5 0.3 3\" dir=\"-0.3 -0.2 -1\" diffuse=\"0.5 0.5 0.5\" "
        "castshadow=\"false\"/>\n";
@@ -120,7 +127,7 @@ std::string scene_xml(const TaskDef& task, int res) {
   if (task.robot == Robot::kPanda)
     s += panda::body_xml({-0.56, 0.0, kTableZ});
   else
-    s += so100::body_xml({-0.36, 0.0, kTableZ});
+    s += so100::body_xml({kSo100BaseX, 0.0, kTableZ});
   for (const auto& o : task.objects) s += object_xml(o);
   s += "</worldbody>\n<actuator>\n";
   s += task.robot == Robot::kPanda ? panda::actuator_xml() : so100::actuator_xml();
@@ -128,7 +135,9 @@ std::string scene_xml(const TaskDef& task, int res) {
   s += task.robot == Robot::kPanda ? panda::contact_xml() : so100::contact_xml();
   for (const auto& o : task.objects)
     if (o.shape == Shape::kCabinet) s += "<exclude body1=\"" + o.name + "\" body2=\"" + o.name + "_drawer\"/>\n";
-  s += "</contact>\n</mujoco>\n";
+  s += "</contact>\n";
+  if (task.robot == Robot::kSo100) s += "<equality>\n" + so100::equality_xml() + "</equality>\n";
+  s += "</mujoco>\n";
   return s;
 }
 

@@ -58,7 +58,7 @@ Goal into(const std::string& obj, const std::string& basket, XY offset = {0, 0})
 }
 Goal open_drawer(const std::string& cabinet) { return {Goal::kDrawerOpen, "", cabinet, 0.07, {0, 0}}; }
 Goal press(const std::string& button) { return {Goal::kButtonPressed, "", button, 0.0, {0, 0}}; }
-Goal push_front(const std::string& obj, double x) { return {Goal::kPushedPastX, obj, "", x, {0, 0}}; }
+Goal push_front(const std::string& obj, double by) { return {Goal::kPushedForward, obj, "", by, {0, 0}}; }
 
 TaskDef task(const std::string& suite, int i, const std::string& name, const std::string& instr, int max_steps) {
   TaskDef t;
@@ -147,7 +147,7 @@ void goal_scene(TaskDef& t) {
   t.objects.push_back(in_slot(bowl("bowl"), 1));
   t.objects.push_back(in_slot(box("red_block", {0.02, 0.02, 0.02}, {0.85f, 0.1f, 0.1f, 1}, 0.1), 2));
   t.objects.push_back(in_slot(box("cream_cheese", {0.035, 0.025, 0.018}, {0.85f, 0.9f, 1.0f, 1}, 0.08), 3));
-  t.slots = {{-0.2, -0.14}, {-0.07, -0.01}, {0.06, 0.08}, {0.0, 0.21}, {0.05, -0.08}, {-0.24, 0.0}};
+  t.slots = {{-0.15, -0.15}, {-0.05, 0.0}, {0.06, 0.08}, {0.0, 0.21}, {0.05, -0.09}, {-0.17, -0.02}};
 }
 
 // Spatial-suite scene: two identical black bowls (bowl_a is the one to move), plate, ramekin, cookie box and
@@ -235,13 +235,19 @@ std::vector<TaskDef> goal_suite() {
       {"stack_block_on_cream_cheese", "stack the red block on the cream cheese", {place("red_block", "cream_cheese")}},
       {"bowl_on_cabinet", "put the bowl on top of the cabinet", {place("bowl", "cabinet")}},
       {"block_on_cabinet", "put the red block on top of the cabinet", {place("red_block", "cabinet")}},
-      {"push_plate_to_front", "push the plate to the front of the table", {push_front("plate", 0.12)}},
+      {"push_plate_to_front", "push the plate to the front of the table", {push_front("plate", 0.1)}},
       {"cream_cheese_on_cabinet", "put the cream cheese on top of the cabinet", {place("cream_cheese", "cabinet")}},
   };
   std::vector<TaskDef> s;
   for (size_t i = 0; i < gs.size(); ++i) {
     TaskDef t = task("goal", static_cast<int>(i), gs[i].name, gs[i].instr, 300);
     goal_scene(t);
+    if (gs[i].goals[0].kind == Goal::kPushedForward) {
+      // The plate needs a clear lane behind it (for the fingers) and in front of it (to slide into).
+      for (auto& o : t.objects)
+        if (o.name == "plate") o = at(plate(), {-0.07, 0.0}, 0.02);
+      t.slots = {{-0.15, -0.15}, {0.07, -0.12}, {0.08, 0.13}, {-0.05, 0.17}};
+    }
     t.goals = gs[i].goals;
     s.push_back(t);
   }

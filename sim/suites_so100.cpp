@@ -42,23 +42,23 @@ std::vector<TaskDef> so100_suite(const std::string& name) {
                              white = {0.95f, 0.95f, 0.95f, 1}, yellow = {0.95f, 0.85f, 0.2f, 1};
   if (name == "so100_block") {
     // The circle is a static flat disc (1 mm high) the block must rest on, inside its radius.
-    auto circle = thing("circle", Shape::kCylinder, {0.05, 0.001, 0}, {0.1f, 0.1f, 0.1f, 1}, 0, {0.2, -0.1}, 0, false);
+    auto circle = thing("circle", Shape::kCylinder, {0.05, 0.001, 0}, {0.1f, 0.1f, 0.1f, 1}, 0, {0.18, -0.1}, 0, false);
     for (int v = 0; v < 3; ++v) {
       const char* names[3] = {"block_in_circle", "blocks_in_circle", "block_in_circle_with_distractors"};
       const char* instr[3] = {"place the block inside the circle", "place the blocks inside the circle",
                               "place the red block inside the circle"};
       TaskDef t = base(name, v, names[v], instr[v]);
       t.objects.push_back(circle);
-      t.objects.push_back(thing("block", Shape::kBox, {0.014, 0.014, 0.014}, red, 0.03, {0.16, 0.1}, 0.03));
+      t.objects.push_back(thing("block", Shape::kBox, {0.014, 0.014, 0.014}, red, 0.03, {0.16, 0.08}, 0.02));
       t.goals.push_back({Goal::kOn, "block", "circle", 0, {-0.015, 0}});
       if (v == 1) {
-        t.objects.push_back(thing("block2", Shape::kBox, {0.014, 0.014, 0.014}, red, 0.03, {0.24, 0.06}, 0.02));
+        t.objects.push_back(thing("block2", Shape::kBox, {0.014, 0.014, 0.014}, red, 0.03, {0.22, 0.03}, 0.015));
         t.goals.push_back({Goal::kOn, "block2", "circle", 0, {0.02, 0}});
         t.max_steps = 500;
       }
       if (v == 2) {
-        t.objects.push_back(thing("distractor_a", Shape::kBox, {0.014, 0.014, 0.014}, blue, 0.03, {0.25, 0.1}, 0.015));
-        t.objects.push_back(thing("distractor_b", Shape::kBox, {0.014, 0.014, 0.014}, green, 0.03, {0.14, -0.02}, 0.01));
+        t.objects.push_back(thing("distractor_a", Shape::kBox, {0.014, 0.014, 0.014}, blue, 0.03, {0.22, 0.1}, 0.01));
+        t.objects.push_back(thing("distractor_b", Shape::kBox, {0.014, 0.014, 0.014}, green, 0.03, {0.12, -0.02}, 0.01));
         t.distractors = {"distractor_a", "distractor_b"};
       }
       s.push_back(t);
@@ -69,19 +69,19 @@ std::vector<TaskDef> so100_suite(const std::string& name) {
       const char* instr[3] = {"place the strawberry into the cup", "place the strawberries into the cup",
                               "place the strawberry into the cup"};
       TaskDef t = base(name, v, names[v], instr[v]);
-      ObjectDef cup = thing("cup", Shape::kBasket, {0.035, 0.035, 0.04}, white, 0.3, {0.2, -0.1}, 0.015);
+      ObjectDef cup = thing("cup", Shape::kBasket, {0.035, 0.035, 0.04}, white, 0.3, {0.18, -0.1}, 0.01);
       cup.yaw_jitter = 0.2;
       t.objects.push_back(cup);
-      t.objects.push_back(thing("strawberry", Shape::kCylinder, {0.013, 0.013, 0}, straw, 0.02, {0.17, 0.1}, 0.03));
+      t.objects.push_back(thing("strawberry", Shape::kCylinder, {0.013, 0.013, 0}, straw, 0.02, {0.15, 0.08}, 0.02));
       t.goals.push_back({Goal::kInside, "strawberry", "cup", 0, {0, 0}});
       if (v == 1) {
-        t.objects.push_back(thing("strawberry2", Shape::kCylinder, {0.013, 0.013, 0}, straw, 0.02, {0.25, 0.05}, 0.02));
+        t.objects.push_back(thing("strawberry2", Shape::kCylinder, {0.013, 0.013, 0}, straw, 0.02, {0.21, 0.03}, 0.015));
         t.goals.push_back({Goal::kInside, "strawberry2", "cup", 0, {0, 0}});
         t.max_steps = 500;
       }
       if (v == 2) {
-        t.objects.push_back(thing("banana", Shape::kBox, {0.04, 0.012, 0.012}, yellow, 0.03, {0.26, 0.1}, 0.01));
-        t.objects.push_back(thing("lemon", Shape::kCylinder, {0.018, 0.018, 0}, yellow, 0.03, {0.13, -0.01}, 0.01));
+        t.objects.push_back(thing("banana", Shape::kBox, {0.04, 0.012, 0.012}, yellow, 0.03, {0.22, 0.1}, 0.01));
+        t.objects.push_back(thing("lemon", Shape::kCylinder, {0.018, 0.018, 0}, yellow, 0.03, {0.11, -0.02}, 0.01));
         t.distractors = {"banana", "lemon"};
       }
       s.push_back(t);

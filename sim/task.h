@@ -9,6 +9,7 @@
 namespace rynn::sim {
 
 constexpr double kTableZ = 0.8;  // height of the table top (m); the table is centred at x = y = 0
+constexpr double kSo100BaseX = 0.0;  // the SO100 arm stands at the table's centre, facing +x
 
 enum class Shape {
   kBox,       // size = half-extents (x, y, z)
@@ -45,7 +46,7 @@ struct Goal {
     kInside,         // obj is inside the basket ref
     kDrawerOpen,     // the drawer of cabinet ref is pulled out by at least `value` m
     kButtonPressed,  // button ref has been pressed (latched)
-    kPushedPastX,    // obj's centre has x > value (pushed away from the robot, towards the front camera)
+    kPushedForward,  // obj's centre moved by > value m in +x (away from the robot) since the episode began
   };
   Kind kind = kOn;
   std::string obj, ref;

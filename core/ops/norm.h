@@ -1,5 +1,5 @@
 #pragma once
-// Normalisations.
+// Normalisations. An undefined weight (or bias) means no affine term.
 #include "core/tensor.h"
 
 namespace rynn {

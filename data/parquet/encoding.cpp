@@ -147,19 +147,27 @@ size_t decode_delta_binary_packed(const uint8_t* data, size_t size, int64_t n, s
 
 void decompress(int codec, const uint8_t* src, size_t src_size, size_t uncompressed_size, std::vector<uint8_t>* out,
                 const std::string& where) {
-  if (uncompressed_size > (size_t(1) << 31)) throw_error(where, ": page uncompressed size ", uncompressed_size, " too large");
-  out->resize(uncompressed_size);
+  // Sizes are checked against what the compressed stream itself declares before anything is allocated,
+  // so a lying page header cannot make the reader reserve gigabytes.
+  constexpr size_t kMaxPage = size_t(1) << 28;
+  if (uncompressed_size > kMaxPage) throw_error(where, ": page uncompressed size ", uncompressed_size, " too large");
   if (codec == kUncompressed) {
     if (src_size != uncompressed_size) throw_error(where, ": uncompressed page sizes disagree");
-    if (src_size) std::memcpy(out->data(), src, src_size);
+    out->assign(src, src + src_size);
   } else if (codec == kSnappy) {
     size_t len = 0;
-    if (snappy_uncompressed_length(reinterpret_cast<const char*>(src), src_size, &len) != SNAPPY_OK ||
-        len != uncompressed_size || snappy_validate_compressed_buffer(reinterpret_cast<const char*>(src), src_size) != SNAPPY_OK)
+    if (snappy_uncompressed_length(reinterpret_cast<const char*>(src), src_size, &len) != SNAPPY_OK || len != uncompressed_size ||
+        snappy_validate_compressed_buffer(reinterpret_cast<const char*>(src), src_size) != SNAPPY_OK)
       throw_error(where, ": corrupt snappy page");
+    out->resize(uncompressed_size);
     if (snappy_uncompress(reinterpret_cast<const char*>(src), src_size, reinterpret_cast<char*>(out->data()), &len) != SNAPPY_OK)
       throw_error(where, ": corrupt snappy page");
   } else if (codec == kZstd) {
+    const unsigned long long declared = ZSTD_getFrameContentSize(src, src_size);
+    if (declared == ZSTD_CONTENTSIZE_ERROR) throw_error(where, ": corrupt zstd page");
+    if (declared != ZSTD_CONTENTSIZE_UNKNOWN && declared != uncompressed_size)
+      throw_error(where, ": zstd page holds ", declared, " bytes, header says ", uncompressed_size);
+    out->resize(uncompressed_size);
     size_t r = ZSTD_decompress(out->data(), uncompressed_size, src, src_size);
     if (ZSTD_isError(r) || r != uncompressed_size) throw_error(where, ": corrupt zstd page");
   } else {

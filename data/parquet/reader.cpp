@@ -175,15 +175,36 @@ ParquetFile::ParquetFile(const std::string& path) : path_(path) {
   std::ifstream f(path, std::ios::binary | std::ios::ate);
   if (!f) throw_error(path, ": cannot open parquet file");
   file_size_ = int64_t(f.tellg());
+  init();
+}
+
+ParquetFile ParquetFile::from_memory(std::vector<uint8_t> bytes, const std::string& name) {
+  ParquetFile p;
+  p.path_ = name;
+  p.memory_ = std::move(bytes);
+  p.in_memory_ = true;
+  p.file_size_ = int64_t(p.memory_.size());
+  p.init();
+  return p;
+}
+
+std::vector<uint8_t> ParquetFile::bytes(int64_t offset, int64_t size) const {
+  if (!in_memory_) return read_bytes(path_, offset, size);
+  if (offset < 0 || size < 0 || offset > file_size_ || size > file_size_ - offset) throw_error(path_, ": read past the end");
+  return std::vector<uint8_t>(memory_.begin() + offset, memory_.begin() + offset + size);
+}
+
+void ParquetFile::init() {
+  const std::string& path = path_;
   if (file_size_ < 12) throw_error(path, ": not a parquet file (", file_size_, " bytes)");
-  auto head = read_bytes(path, 0, 4);
-  auto tail = read_bytes(path, file_size_ - 8, 8);
+  auto head = bytes(0, 4);
+  auto tail = bytes(file_size_ - 8, 8);
   if (std::memcmp(head.data(), "PAR1", 4) || std::memcmp(tail.data() + 4, "PAR1", 4))
     throw_error(path, ": not a parquet file (missing PAR1 magic; truncated?)");
   int64_t footer_len = le32(tail.data());
   if (footer_len <= 0 || footer_len > kMaxFooter || footer_len > file_size_ - 12)
     throw_error(path, ": footer length ", footer_len, " does not fit the file");
-  auto footer = read_bytes(path, file_size_ - 8 - footer_len, footer_len);
+  auto footer = bytes(file_size_ - 8 - footer_len, footer_len);
   meta_ = decode_file_metadata(footer.data(), footer.size(), path);
 
   // Walk the schema tree (depth-first, root first) to find the leaves and their levels.
@@ -248,7 +269,7 @@ void ParquetFile::read_chunk(int leaf_index, int g, Column* out) const {
   if (start < 4 || size <= 0 || start > file_size_ - 8 || size > file_size_ - 8 - start)
     throw_error(where, ": column chunk [", start, ", +", size, ") outside the file");
   if (cm.num_values < 0 || cm.num_values > kMaxPageValues * 16) throw_error(where, ": bad num_values ", cm.num_values);
-  auto chunk = read_bytes(path_, start, size);
+  auto chunk = bytes(start, size);
 
   Dict dict;
   ValueSink sink{leaf.type, leaf.type_length, &out->ints, &out->reals, &out->strs};

@@ -41,6 +41,8 @@ struct LeafInfo {
 class ParquetFile {
  public:
   explicit ParquetFile(const std::string& path);
+  // A file already in memory (fuzzing, tests); `name` stands for the path in error messages.
+  static ParquetFile from_memory(std::vector<uint8_t> bytes, const std::string& name);
   const std::string& path() const { return path_; }
   int64_t num_rows() const { return meta_.num_rows; }
   int num_row_groups() const { return int(meta_.row_groups.size()); }
@@ -59,8 +61,13 @@ class ParquetFile {
 
  private:
   int find(const std::string& name) const;
+  ParquetFile() = default;
+  void init();
+  std::vector<uint8_t> bytes(int64_t offset, int64_t size) const;
   void read_chunk(int leaf, int row_group, Column* out) const;
   std::string path_;
+  std::vector<uint8_t> memory_;  // whole file when opened with from_memory
+  bool in_memory_ = false;
   int64_t file_size_ = 0;
   FileMetaData meta_;
   std::vector<LeafInfo> leaves_;

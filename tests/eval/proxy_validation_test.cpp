@@ -18,7 +18,7 @@ using testing::random_scene;
 using testing::render_clip;
 using testing::shuffle_frames;
 
-constexpr int kH = 32, kW = 32, kT = 8, kHalf = 64;
+constexpr int kH = 32, kW = 32, kT = 8, kHalf = 48;
 
 // Clip features of a set after applying `corrupt` to every clip.
 template <class F>
@@ -94,9 +94,27 @@ TEST(FvdProxy, HalvesOfARealSetAreCloseAndCorruptionsAreFar) {
   print("fvd noise 0 .02 .05 .1 .2", noise_fd);
   print("fvd shuffle 0 2 4 8", shuffle_fd);
   EXPECT_DOUBLE_EQ(blur_fd[0], split);
+  // "Near zero relative to corrupted sets": measured split 1.0 vs 14.3 (blur 2), 13.8 (noise .05),
+  // 7.6 (all 8 frames shuffled) with kHalf = 48.
+  EXPECT_LT(3 * split, blur_fd[3]);
+  EXPECT_LT(3 * split, noise_fd[2]);
+  EXPECT_LT(3 * split, shuffle_fd[3]);
   expect_increasing(blur_fd, "blur");
   expect_increasing(noise_fd, "noise");
   expect_increasing(shuffle_fd, "shuffle");
+}
+
+// Frame order only reaches the motion half of the clip feature: the appearance half (frame averages) is
+// the same for a shuffled clip, the motion half grows.
+TEST(FvdProxy, ShufflingChangesOnlyTheMotionFeatures) {
+  const RealSet& r = real_set();
+  constexpr int kMotionAt = 36;
+  for (size_t i = 0; i < 8; ++i) {
+    Rng rng(i);
+    const Eigen::VectorXd a = clip_features(r.a[i], "clip"), b = clip_features(shuffle_frames(r.a[i], kT, rng), "s");
+    EXPECT_LT((a.head(kMotionAt) - b.head(kMotionAt)).cwiseAbs().maxCoeff(), 1e-6) << "clip " << i;
+    EXPECT_GT(b.tail(kClipFeatureDim - kMotionAt).sum(), a.tail(kClipFeatureDim - kMotionAt).sum()) << "clip " << i;
+  }
 }
 
 TEST(LpipsProxy, GrowsWithBlurAndNoise) {

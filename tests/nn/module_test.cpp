@@ -24,7 +24,7 @@ TEST(Module, DecoderHasHuggingFaceChameleonNames) {
   Rng rng(1);
   Decoder m(tiny(), rng);
   auto sd = m.state_dict();
-  EXPECT_EQ(sd.size(), 3u + 2u * 11u);
+  EXPECT_EQ(sd.size(), 3u + 2u * 13u);
   EXPECT_EQ(sd.at("model.embed_tokens.weight").shape(), (Shape{50, 16}));
   EXPECT_EQ(sd.at("model.layers.1.self_attn.q_proj.weight").shape(), (Shape{16, 16}));
   EXPECT_EQ(sd.at("model.layers.0.self_attn.k_norm.bias").shape(), (Shape{2, 8}));

@@ -1,0 +1,158 @@
+// needs: sim data
+// rynn sim gen: scripted-expert demonstrations of sim tasks, written as LIBERO HDF5 files or a LeRobot dataset.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "apps/command.h"
+#include "core/check.h"
+#include "data/episode.h"
+#include "data/lerobot.h"
+#include "data/libero.h"
+#include "sim/env.h"
+#include "sim/rollout.h"
+
+namespace {
+
+std::vector<int> parse_tasks(const std::string& s, int n, const std::string& suite) {
+  std::vector<int> out;
+  if (s.empty()) {
+    for (int i = 0; i < n; ++i) out.push_back(i);
+    return out;
+  }
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    size_t used = 0;
+    int v = -1;
+    try {
+      v = std::stoi(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size() || item.empty()) rynn::throw_error("rynn sim gen: --tasks: '", item, "' is not a task id");
+    if (v < 0 || v >= n) rynn::throw_error("rynn sim gen: --tasks: suite '", suite, "' has tasks 0..", n - 1, ", got ", v);
+    out.push_back(v);
+  }
+  return out;
+}
+
+// The sim's record -> the data library's episode (images top row first, as both use).
+rynn::data::Episode to_episode(const rynn::sim::EpisodeRecord& r, const rynn::sim::Env& env) {
+  rynn::data::Episode e;
+  e.instruction = env.info().instruction;
+  e.length = r.length;
+  e.height = r.obs.empty() ? 0 : r.obs[0].height;
+  e.width = r.obs.empty() ? 0 : r.obs[0].width;
+  e.state_dim = static_cast<int>(r.obs[0].state.size());
+  e.action_dim = static_cast<int>(r.actions[0].size());
+  e.joint_dim = static_cast<int>(r.obs[0].joint_states.size());
+  e.sim_state_dim = static_cast<int>(r.sim_states[0].size());
+  for (int t = 0; t < r.length; ++t) {
+    const auto& o = r.obs[t];
+    e.front.insert(e.front.end(), o.front.begin(), o.front.end());
+    e.wrist.insert(e.wrist.end(), o.wrist.begin(), o.wrist.end());
+    e.state.insert(e.state.end(), o.state.begin(), o.state.end());
+    e.joint_states.insert(e.joint_states.end(), o.joint_states.begin(), o.joint_states.end());
+    e.actions.insert(e.actions.end(), r.actions[t].begin(), r.actions[t].end());
+    e.sim_states.insert(e.sim_states.end(), r.sim_states[t].begin(), r.sim_states[t].end());
+  }
+  return e;
+}
+
+}  // namespace
+
+RYNN_COMMAND(
+    "sim gen", "generate scripted-expert demonstrations (LIBERO HDF5 or LeRobot)",
+    "usage: rynn sim gen --suite S [--tasks 0,3] --demos N --out DIR [--format libero|lerobot] [--res 128] [--seed 0]\n"
+    "       rynn sim gen --suite S [--tasks 0,3] --dry-run [--inits 50] [--seed 0]\n\n"
+    "Runs each task's scripted expert from fresh initial states (never the 50 evaluation states) until N\n"
+    "episodes succeed (at most 2N+10 tries) and keeps only the successful ones.\n"
+    "  --format libero   (default) DIR/<task_name>_demo.hdf5 per task, LIBERO layout (Panda suites only)\n"
+    "  --format lerobot  DIR is one LeRobot v2.1 dataset with every task of the run (DIR must not exist)\n"
+    "  --dry-run         no rendering, no files: the expert's success over the first --inits evaluation states\n"
+    "The same --seed gives the same files. Progress goes to stderr; a JSON summary with the expert's success\n"
+    "rate per task to stdout.",
+    [](const std::vector<std::string>& argv) -> int {
+      using namespace rynn;
+      app::Args args("sim gen", argv, {"--suite", "--tasks", "--demos", "--out", "--format", "--res", "--seed", "--inits"},
+                     {"--dry-run"});
+      const auto t0 = std::chrono::steady_clock::now();
+      const std::string suite = args.require("--suite");
+      const auto infos = sim::tasks(suite);
+      const auto ids = parse_tasks(args.get("--tasks", ""), static_cast<int>(infos.size()), suite);
+      const bool dry = args.has("--dry-run");
+      const uint64_t seed = static_cast<uint64_t>(args.get_int("--seed", 0));
+      const std::string format = args.get("--format", "libero");
+      if (format != "libero" && format != "lerobot")
+        throw_error("rynn sim gen: --format must be libero or lerobot, got '", format, "'");
+      const int res = static_cast<int>(args.get_int("--res", 128));
+      if (!dry && (res < 16 || res > 1024)) throw_error("rynn sim gen: --res must be in 16..1024, got ", res);
+      const long demos = dry ? 0 : args.get_int("--demos", -1);
+      if (!dry && demos <= 0) throw_error("rynn sim gen: --demos N (N >= 1) is required");
+      const int inits = static_cast<int>(args.get_int("--inits", sim::kNumInitStates));
+      if (dry && (inits < 1 || inits > sim::kNumInitStates))
+        throw_error("rynn sim gen: --inits must be in 1..", sim::kNumInitStates);
+      const std::string out = dry ? "" : args.require("--out");
+      if (!dry && format == "libero" && infos[0].action_dim != 7)
+        throw_error("rynn sim gen: suite '", suite, "' (SO100 arm) has no 8-D LIBERO state; use --format lerobot");
+      if (!dry && format == "lerobot" && std::filesystem::exists(out))
+        throw_error("rynn sim gen: ", out, ": exists; a LeRobot dataset needs a new directory");
+      if (!dry && format == "libero") std::filesystem::create_directories(out);
+
+      nlohmann::json summary = {{"suite", suite}, {"seed", seed}, {"dry_run", dry}, {"tasks", nlohmann::json::array()}};
+      if (!dry) summary["format"] = format, summary["out"] = out, summary["res"] = res;
+      std::vector<data::Episode> all;  // lerobot: every task's episodes in one dataset
+      int total_ok = 0, total_tries = 0;
+      for (int id : ids) {
+        auto env = sim::Env::make(suite, id, dry ? 0 : res);
+        const auto& info = env->info();
+        std::vector<data::Episode> eps;
+        int tries = 0, ok = 0;
+        const int budget = dry ? inits : static_cast<int>(2 * demos + 10);
+        for (int k = 0; k < budget && (dry || ok < demos); ++k) {
+          auto expert = sim::make_expert(*env, seed * 1000003ULL + static_cast<uint64_t>(id) * 1009ULL + k);
+          sim::RolloutOptions opt;
+          opt.record = !dry;
+          opt.demo_init = !dry;
+          // Demos: fresh initial states; distinct seeds give distinct (but reproducible) ones.
+          const int init = dry ? k : static_cast<int>(seed % 1000) * 1000 + k;
+          auto rec = sim::run_episode(*env, *expert, init, opt);
+          ++tries;
+          if (rec.success) {
+            ++ok;
+            if (!dry) eps.push_back(to_episode(rec, *env));
+          }
+          std::fprintf(stderr, "\r%s/%d %-40s %s %d/%d (%d tried)   ", suite.c_str(), id, info.name.c_str(),
+                       dry ? "success" : "demos", ok, dry ? inits : static_cast<int>(demos), tries);
+        }
+        std::fprintf(stderr, "\n");
+        nlohmann::json tj = {{"id", id}, {"name", info.name}, {"instruction", info.instruction}, {"tried", tries},
+                             {"succeeded", ok}, {"expert_success_rate", tries ? double(ok) / tries : 0.0}};
+        if (!dry && format == "libero") {
+          const std::string path = (std::filesystem::path(out) / (info.name + "_demo.hdf5")).string();
+          data::LiberoWriteOptions lo;
+          lo.env_name = "rynn_sim_" + suite;
+          lo.problem_name = "rynn_" + suite + "_" + info.name;
+          lo.bddl_file_name = suite + "/" + info.name + ".bddl";
+          if (!eps.empty()) data::write_libero(path, eps, lo);
+          tj["file"] = eps.empty() ? "" : path;
+        }
+        tj["demos"] = static_cast<int>(eps.size());
+        if (!dry && format == "lerobot")
+          for (auto& e : eps) all.push_back(std::move(e));
+        total_ok += ok;
+        total_tries += tries;
+        summary["tasks"].push_back(tj);
+      }
+      if (!dry && format == "lerobot") {
+        if (all.empty()) throw_error("rynn sim gen: no successful episodes to write");
+        data::write_lerobot(out, all, sim::kControlHz, infos[0].action_dim == 7 ? "panda" : "so100");
+      }
+      summary["expert_success_rate"] = total_tries ? double(total_ok) / total_tries : 0.0;
+      summary["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::printf("%s\n", summary.dump().c_str());
+      return 0;
+    });

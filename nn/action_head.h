@@ -1,0 +1,56 @@
+#pragma once
+// Action Transformer head (continuous actions, one forward pass per chunk).
+//   hidden (B, T, d_model) final decoder states (after model.norm); prefix_len[b] = number of leading
+//   positions that form sample b's context (text, state, images; never action tokens).
+//   ctx = in_proj(hidden[:, :Pmax]) (B, Pmax, d_head); queries (Q, d_head) appended -> (B, Pmax + Q, d_head)
+//   encoder layers (bidirectional; keys beyond prefix_len[b] are padding and masked out), no positional encoding
+//   out = MlpResNet(encoded queries) -> (B, K, D) in normalised [-1, 1] action space.
+// Queries: one per chunk step (Q = K, each emits D values, ACT style) or one per action scalar (Q = K*D, each
+// emits 1 value, as the reference implementation).
+#include <memory>
+#include <vector>
+
+#include "core/rng.h"
+#include "nn/linear.h"
+#include "nn/mlp_resnet.h"
+#include "nn/transformer_encoder.h"
+
+namespace rynn::nn {
+
+struct ActionHeadConfig {
+  int64_t d_model = 4096;  // decoder width (input)
+  int64_t d_head = 1024;
+  int64_t layers = 2;
+  int64_t heads = 4;
+  int64_t ffn = 4096;
+  float dropout = 0.1f;
+  bool norm_first = false;         // torch TransformerEncoderLayer default: post-norm
+  int64_t chunk = 5;               // K
+  int64_t action_dim = 7;          // D
+  bool query_per_scalar = true;    // true: K*D queries (reference); false: K queries (ACT)
+  int64_t mlp_hidden = 1024;
+  int64_t mlp_blocks = 2;
+  int64_t num_queries() const { return query_per_scalar ? chunk * action_dim : chunk; }
+  int64_t num_parameters() const;
+};
+
+class ActionHead : public Module {
+ public:
+  ActionHead(const ActionHeadConfig& cfg, Rng& rng);
+  // hidden (B, T, d_model); prefix_len: B values in [1, T]. drop_rng drives dropout in training mode.
+  Tensor forward(const Tensor& hidden, const std::vector<int64_t>& prefix_len, Rng& drop_rng) const;  // (B, K, D)
+  // The (B, S, S) key-padding mask used above (S = max prefix + Q): 1 where the key is a real context token or a query.
+  static Tensor padding_mask(const std::vector<int64_t>& prefix_len, int64_t pmax, int64_t queries);
+  const ActionHeadConfig& config() const { return cfg_; }
+
+ private:
+  ActionHeadConfig cfg_;
+
+ public:
+  Linear in_proj;
+  Tensor queries;  // (Q, d_head)
+  std::vector<std::unique_ptr<EncoderLayer>> layers;
+  MlpResNet out;
+};
+
+}  // namespace rynn::nn

@@ -1,0 +1,97 @@
+#include "nn/action_world_model.h"
+
+#include "core/check.h"
+#include "core/ops/elementwise.h"
+#include "core/ops/loss.h"
+#include "core/ops/shape_ops.h"
+
+namespace rynn::nn {
+
+namespace {
+ActionHeadConfig head_cfg(const ActionWorldModelConfig& c) {
+  ActionHeadConfig h = c.head;
+  h.d_model = c.decoder.d_model;
+  return h;
+}
+}  // namespace
+
+ActionWorldModel::ActionWorldModel(const ActionWorldModelConfig& c, Rng& rng) : cfg_(c), decoder(c.decoder, rng) {
+  // The decoder's children are registered directly, so its names stay "model.*" and "lm_head.*".
+  register_module("model", decoder.model);
+  register_module("lm_head", decoder.lm_head);
+  if (c.use_head) {
+    action_head = std::make_unique<ActionHead>(head_cfg(c), rng);
+    register_module("action_head", *action_head);
+  }
+  if (c.image_id_hi > c.image_id_lo) {
+    RYNN_CHECK(c.image_id_lo >= 0 && c.image_id_hi <= c.decoder.vocab) << "image id range outside the vocabulary";
+    class_weights_ = Tensor::ones({c.decoder.vocab});
+    for (int64_t i = c.image_id_lo; i < c.image_id_hi; ++i) class_weights_.data()[i] = c.image_class_weight;
+  }
+}
+
+ActionWorldModelLosses ActionWorldModel::forward(const ActionWorldModelBatch& b, Rng& drop_rng) const {
+  const int64_t B = b.ids.size(0), T = b.ids.size(1), V = cfg_.decoder.vocab;
+  RYNN_CHECK(b.labels.shape() == b.ids.shape() && b.loss_kind.shape() == b.ids.shape())
+      << "action-world model: ids " << to_string(b.ids.shape()) << ", labels " << to_string(b.labels.shape())
+      << ", loss_kind " << to_string(b.loss_kind.shape());
+  DecoderOutput o = decoder.forward(b.ids, b.mask, b.positions);
+  Tensor flat = reshape(o.logits, {B * T, V});
+  Tensor labels = b.labels.contiguous(), kind = b.loss_kind.contiguous();
+
+  ActionWorldModelLosses L;
+  CrossEntropyOptions ce;
+  ce.z_loss = cfg_.z_loss;
+  ce.class_weights = class_weights_;
+  auto ce_for = [&](int64_t k, int64_t* count) {
+    std::vector<int64_t> rows, tg;
+    for (int64_t s = 0; s < B; ++s)
+      for (int64_t t = 1; t < T; ++t) {
+        int64_t lab = labels.data_i64()[s * T + t];
+        if (kind.data_i64()[s * T + t] == k && lab != -100) {
+          RYNN_CHECK(lab >= 0 && lab < V) << "label " << lab << " outside the vocabulary at (" << s << ", " << t << ")";
+          rows.push_back(s * T + t - 1);
+          tg.push_back(lab);
+        }
+      }
+    *count = rows.size();
+    if (rows.empty()) return Tensor::scalar(0.0f);
+    int64_t n = rows.size();
+    return cross_entropy(index_select(flat, 0, Tensor::from_i64(rows, {n})), Tensor::from_i64(tg, {n}), ce);
+  };
+  L.action_ce = ce_for(1, &L.action_tokens);
+  L.image_ce = ce_for(2, &L.image_tokens);
+  L.total = add(L.action_ce, L.image_ce);
+
+  L.l1 = Tensor::scalar(0.0f);
+  if (action_head) {
+    std::vector<int64_t> rows, plen;
+    for (int64_t s = 0; s < B; ++s)
+      if (s < (int64_t)b.prefix_len.size() && b.prefix_len[s] > 0) {
+        rows.push_back(s);
+        plen.push_back(b.prefix_len[s]);
+      }
+    L.l1_samples = rows.size();
+    if (!rows.empty()) {
+      int64_t n = rows.size();
+      Tensor idx = Tensor::from_i64(rows, {n});
+      RYNN_CHECK(b.actions.dim() == 3 && b.actions.size(0) == B && b.actions.size(1) == cfg_.head.chunk &&
+                 b.actions.size(2) == cfg_.head.action_dim)
+          << "action-world model: actions " << to_string(b.actions.shape()) << ", expected (B, K, D) = ("
+          << B << ", " << cfg_.head.chunk << ", " << cfg_.head.action_dim << ")";
+      Tensor pred = action_head->forward(index_select(o.hidden, 0, idx), plen, drop_rng);
+      L.l1 = l1_loss(pred, index_select(b.actions, 0, idx));
+      L.total = add(L.total, scale(L.l1, cfg_.alpha));
+    }
+  }
+  return L;
+}
+
+Tensor ActionWorldModel::predict_actions(const Tensor& ids, const Tensor& mask, const std::vector<int64_t>& prefix_len,
+                                         Rng& rng) const {
+  RYNN_CHECK(action_head) << "predict_actions: this model has no action head (use_head = false)";
+  DecoderOutput o = decoder.forward(ids, mask, Tensor(), false);
+  return action_head->forward(o.hidden, prefix_len, rng);
+}
+
+}  // namespace rynn::nn

@@ -1,0 +1,58 @@
+#pragma once
+// The action-world model: one decoder over the shared vocabulary plus the continuous Action Transformer head.
+// One forward over a mixed batch of VLA and WM samples returns
+//   L = CE(action tokens) + CE(image tokens) + alpha * L1(continuous chunk)
+// with the counts behind each term.
+#include <memory>
+#include <vector>
+
+#include "core/rng.h"
+#include "nn/action_head.h"
+#include "nn/decoder.h"
+
+namespace rynn::nn {
+
+struct ActionWorldModelConfig {
+  DecoderConfig decoder;
+  ActionHeadConfig head;   // head.d_model is taken from decoder.d_model
+  bool use_head = true;    // false: discrete actions only
+  float alpha = 10.0f;     // weight of the L1 term
+  float z_loss = 1e-5f;
+  float image_class_weight = 0.04f;  // CE class weight on image-code ids (reference); 1 elsewhere
+  int64_t image_id_lo = 0, image_id_hi = 0;  // image-code ids [lo, hi); empty range: no class weights
+};
+
+// Labels are aligned with ids (HF convention): labels[b][t] is the target of the logits at t-1.
+struct ActionWorldModelBatch {
+  Tensor ids;        // I64 (B, T)
+  Tensor labels;     // I64 (B, T), -100 = unsupervised
+  Tensor loss_kind;  // I64 (B, T), aligned with labels: 0 none, 1 action CE, 2 image CE
+  Tensor mask;       // u8 (B, T, T)
+  Tensor positions;  // I64 (B, T) or undefined (0..T-1)
+  std::vector<int64_t> prefix_len;  // per sample: context length for the head; 0 = no continuous target (WM)
+  Tensor actions;    // F32 (B, K, D) continuous targets in normalised space (rows with prefix_len 0 ignored)
+};
+
+struct ActionWorldModelLosses {
+  Tensor total, action_ce, image_ce, l1;  // scalars (0 when the count is 0)
+  int64_t action_tokens = 0, image_tokens = 0, l1_samples = 0;
+};
+
+class ActionWorldModel : public Module {
+ public:
+  ActionWorldModel(const ActionWorldModelConfig& cfg, Rng& rng);
+  ActionWorldModelLosses forward(const ActionWorldModelBatch& batch, Rng& drop_rng) const;
+  // Continuous chunk (B, K, D) for prompts whose context is the whole of `ids` (B, T) under `mask`.
+  Tensor predict_actions(const Tensor& ids, const Tensor& mask, const std::vector<int64_t>& prefix_len, Rng& rng) const;
+  const ActionWorldModelConfig& config() const { return cfg_; }
+
+ private:
+  ActionWorldModelConfig cfg_;
+  Tensor class_weights_;
+
+ public:
+  Decoder decoder;  // its parameters keep the HF names ("model.*", "lm_head.*")
+  std::unique_ptr<ActionHead> action_head;  // "action_head.*"
+};
+
+}  // namespace rynn::nn

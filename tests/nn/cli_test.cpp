@@ -1,0 +1,88 @@
+// `rynn model score` reproduces torch's NLL of the tiny HF checkpoint; `rynn model info` on the paper configs.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "nn_fixture.h"
+
+namespace {
+std::string rynn_bin() {
+  // RYNN_BIN, else the build tree's apps/rynn (tests run in the build directory).
+  const char* env = std::getenv("RYNN_BIN");
+  return env && std::ifstream(env).good() ? env : "./apps/rynn";
+}
+bool have_rynn() { return std::ifstream(rynn_bin()).good(); }
+// stdout of `rynn ARGS` (with stderr too when `with_stderr`).
+std::string run_rynn(const std::string& args, int* rc, bool with_stderr = false) {
+  std::string cmd = rynn_bin() + " " + args + (with_stderr ? " 2>&1" : " 2>/dev/null");
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  *rc = pclose(p);
+  return out;
+}
+#define REQUIRE_RYNN() \
+  if (!have_rynn()) GTEST_SKIP() << "rynn executable not built (apps/ not configured)"
+}  // namespace
+
+TEST(Cli, ModelScoreReproducesTorchNll) {
+  REQUIRE_RYNN();
+  std::string d = rynn::test::nn_fixture("tiny_chameleon/");
+  int rc = 0;
+  std::string out = run_rynn("model score --hf-config " + d + "config.json --weights " + d +
+                                 "model.safetensors.index.json --tokens " + d + "ids.txt", &rc);
+  ASSERT_EQ(rc, 0) << out;
+  auto got = nlohmann::json::parse(out);
+  std::ifstream f(d + "expected.json");
+  auto want = nlohmann::json::parse(f);
+  EXPECT_NEAR(got["nll"].get<double>(), want["nll"].get<double>(), 1e-4);
+  EXPECT_EQ(got["tokens"], want["tokens"]);
+}
+
+TEST(Cli, ModelScoreNamesTheMissingTensor) {
+  REQUIRE_RYNN();
+  std::string d = rynn::test::nn_fixture("tiny_chameleon/");
+  int rc = 0;
+  std::string out = run_rynn("model score --hf-config " + d + "config.json --weights " + d +
+                                 "model-00001-of-00002.safetensors --tokens " + d + "ids.txt", &rc, true);
+  EXPECT_NE(rc, 0);
+  EXPECT_NE(out.find("missing tensor"), std::string::npos) << out;
+}
+
+TEST(Cli, ModelInfoReportsChameleon7BParameters) {
+  REQUIRE_RYNN();
+  for (const char* cfg : {"libero_k5.yaml", "libero_k10.yaml"}) {
+    int rc = 0;
+    std::string out = run_rynn(std::string("model info ") + RYNN_SOURCE_DIR + "/configs/paper/" + cfg, &rc);
+    ASSERT_EQ(rc, 0) << out;
+    auto j = nlohmann::json::parse(out);
+    // Chameleon-7B decoder: 2 * 65536 * 4096 + 32 * 202399744 + 4096.
+    EXPECT_EQ(j["params"]["decoder"].get<int64_t>(), 7013666816);
+    double p = j["params_total"].get<double>();
+    EXPECT_GT(p, 6.95e9);
+    EXPECT_LT(p, 7.1e9);
+    EXPECT_EQ(j["tokens_per_image"].get<int64_t>(), 276);  // 16x16 codes, reference layout
+    int64_t K = std::string(cfg) == "libero_k5.yaml" ? 5 : 10;
+    // 1 BOS + 24 text + 10 state + 2 frames x 2 cameras x 276 + K x 9
+    EXPECT_EQ(j["tokens_per_vla_sample"].get<int64_t>(), 1 + 24 + 10 + 4 * 276 + K * 9);
+    EXPECT_EQ(j["train_memory_bytes"]["adamw_state"].get<int64_t>(), 8 * j["params_total"].get<int64_t>());
+  }
+}
+
+TEST(Cli, BenchInferReportsEveryFigure) {
+  REQUIRE_RYNN();
+  int rc = 0;
+  std::string out =
+      run_rynn(std::string("bench infer --threads 1 --reps 1 --config ") + RYNN_SOURCE_DIR + "/tests/fixtures/nn/tiny_infer.yaml", &rc);
+  ASSERT_EQ(rc, 0) << out;
+  auto j = nlohmann::json::parse(out);
+  for (const char* k : {"continuous_hz", "discrete_block_by_block_hz", "discrete_parallel_hz", "wm_frame_ms"})
+    EXPECT_GT(j[k].get<double>(), 0.0) << k;
+  EXPECT_EQ(j["chunk"], 3);
+  EXPECT_EQ(j["wm_frame_tokens"], 4 + 4 * 5);  // one camera, 4x4 codes with row breaks
+}

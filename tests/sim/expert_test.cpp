@@ -1,0 +1,119 @@
+// Scripted experts solve their tasks; success predicates are not trivially true; initial states are pinned.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "sim/env.h"
+#include "sim/goals.h"
+#include "sim/rollout.h"
+
+using namespace rynn::sim;
+
+namespace {
+bool solves(const std::string& suite, int task, int init, int* steps = nullptr) {
+  auto env = Env::make(suite, task, 0);
+  auto expert = make_expert(*env, 7);
+  RolloutOptions opt;
+  opt.record = false;
+  auto r = run_episode(*env, *expert, init, opt);
+  if (steps) *steps = r.length;
+  return r.success;
+}
+}  // namespace
+
+TEST(SimExpert, SolvesOneTaskOfEachKind) {
+  struct Case {
+    const char* suite;
+    int task, init;
+  };
+  const Case cases[] = {{"spatial", 3, 0}, {"spatial", 7, 11}, {"object", 1, 2}, {"goal", 0, 4},
+                        {"goal", 1, 5},    {"goal", 8, 6},     {"long", 6, 7}};
+  for (const auto& c : cases) {
+    int steps = 0;
+    EXPECT_TRUE(solves(c.suite, c.task, c.init, &steps)) << c.suite << "/" << c.task << " init " << c.init;
+    EXPECT_GT(steps, 15) << "solved suspiciously fast: " << c.suite << "/" << c.task;
+  }
+}
+
+TEST(SimExpert, NotSolvedByDoingNothing) {
+  // The success predicates are false in every initial state and stay false without the robot.
+  for (const char* suite : {"spatial", "object", "goal", "long"})
+    for (int task : {0, 5, 9}) {
+      auto env = Env::make(suite, task, 0);
+      env->reset(task);
+      EXPECT_FALSE(env->success()) << suite << "/" << task;
+      for (int i = 0; i < 5; ++i) env->step({0, 0, 0, 0, 0, 0, -1});
+      EXPECT_FALSE(env->success()) << suite << "/" << task;
+    }
+}
+
+TEST(SimExpert, SameSeedSameEpisode) {
+  auto env = Env::make("goal", 5, 0);
+  auto e1 = make_expert(*env, 3), e2 = make_expert(*env, 3), e3 = make_expert(*env, 4);
+  auto r1 = run_episode(*env, *e1, 2), r2 = run_episode(*env, *e2, 2), r3 = run_episode(*env, *e3, 2);
+  ASSERT_EQ(r1.length, r2.length);
+  EXPECT_EQ(r1.actions, r2.actions);
+  EXPECT_EQ(r1.sim_states.back(), r2.sim_states.back());
+  EXPECT_NE(r1.actions, r3.actions);  // the noise depends on the seed
+}
+
+TEST(SimExpert, LongTasksNeedBothStages) {
+  // After the expert's first stage only, a two-stage task is not yet successful.
+  auto env = Env::make("long", 6, 0);  // open the drawer and press the button
+  env->reset(0);
+  ASSERT_EQ(env->def().goals.size(), 2u);
+  auto expert = make_expert(*env, 1);
+  Observation o = env->observe();
+  bool first = false;
+  for (int t = 0; t < env->info().max_steps && !env->success(); ++t) {
+    o = env->step(expert->act(o));
+    if (goal_met(*env, env->def().goals[0]) && !goal_met(*env, env->def().goals[1])) first = true;
+    if (first && !goal_met(*env, env->def().goals[1])) {
+      EXPECT_FALSE(env->success());
+    }
+  }
+  EXPECT_TRUE(first);
+  EXPECT_TRUE(env->success());
+}
+
+// Initial states are regenerated deterministically from each task's seed; this fixture (written by this
+// code when the benchmark was frozen) pins them so that a change to layouts or physics is noticed.
+TEST(SimInitStates, MatchFrozenFixture) {
+  std::ifstream f(std::string(RYNN_SOURCE_DIR) + "/tests/fixtures/sim/init_states.txt");
+  ASSERT_TRUE(f.good()) << "missing tests/fixtures/sim/init_states.txt";
+  std::string line;
+  int checked = 0;
+  while (std::getline(f, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ss(line);
+    std::string suite;
+    int task, init, n;
+    ss >> suite >> task >> init >> n;
+    auto env = Env::make(suite, task, 0);
+    auto s = env->init_state(init);
+    ASSERT_EQ(static_cast<int>(s.size()), n) << line;
+    double v;
+    for (int i = 0; i < n && ss >> v; ++i) EXPECT_NEAR(s[i], v, 1e-6) << suite << "/" << task << " init " << init << " [" << i << "]";
+    ++checked;
+  }
+  EXPECT_GE(checked, 4);
+}
+
+// Regenerates the fixture above (run on purpose only, after an intended change to the benchmark):
+//   sim_expert_test --gtest_also_run_disabled_tests --gtest_filter=SimInitStates.DISABLED_WriteFixture
+TEST(SimInitStates, DISABLED_WriteFixture) {
+  std::ofstream f(std::string(RYNN_SOURCE_DIR) + "/tests/fixtures/sim/init_states.txt");
+  f << "# suite task init n state[0..n) -- Env::init_state(), time, qpos, qvel (see tests/sim/expert_test.cpp)\n";
+  f.precision(10);
+  const std::tuple<const char*, int, int> picks[] = {
+      {"spatial", 0, 0}, {"spatial", 3, 17}, {"object", 4, 49}, {"goal", 0, 7}, {"long", 8, 30}, {"so100_block", 2, 5}};
+  for (auto [suite, task, init] : picks) {
+    auto env = Env::make(suite, task, 0);
+    auto s = env->init_state(init);
+    f << suite << " " << task << " " << init << " " << s.size();
+    for (double v : s) f << " " << v;
+    f << "\n";
+  }
+}

@@ -1,0 +1,120 @@
+#include "train/model_policy.h"
+
+#include <chrono>
+#include <opencv2/imgproc.hpp>
+
+#include "core/autograd.h"
+#include "core/check.h"
+#include "nn/action_decoding.h"
+#include "tokenizers/mask.h"
+
+namespace rynn::train {
+
+namespace {
+std::vector<uint8_t> resized(const std::vector<uint8_t>& img, int h, int w, int size) {
+  if (h == size && w == size) return img;
+  cv::Mat src(h, w, CV_8UC3, const_cast<uint8_t*>(img.data())), dst;
+  cv::resize(src, dst, {size, size}, 0, 0, size < h ? cv::INTER_AREA : cv::INTER_LINEAR);
+  return std::vector<uint8_t>(dst.data, dst.data + (size_t)size * size * 3);
+}
+}  // namespace
+
+ModelPolicy::ModelPolicy(const LoadedRun& run, const std::string& instruction, ModelPolicyOptions opt)
+    : run_(run), opt_(std::move(opt)) {
+  if (opt_.head.empty()) opt_.head = run.cfg.model.head;
+  prompt_ = run.tok.prompt_ids(opt_.blind ? "" : instruction);
+}
+
+void ModelPolicy::reset() {
+  history_.clear();
+  queue_.clear();
+  since_plan_ = 0;
+}
+
+std::vector<std::vector<float>> ModelPolicy::predict_chunk(const sim::Observation& obs) {
+  auto t0 = std::chrono::steady_clock::now();
+  const RunConfig& cfg = run_.cfg;
+  const int size = (int)cfg.data.image_size;
+  tok::Frame f;
+  auto front = resized(obs.front, obs.height, obs.width, size);
+  f.front = run_.tok.image->encode({front.data(), size, size, 3});
+  if (cfg.sequence.wrist) {
+    auto wrist = resized(obs.wrist, obs.height, obs.width, size);
+    f.wrist = run_.tok.image->encode({wrist.data(), size, size, 3});
+  }
+  history_.push_back(std::move(f));
+  while ((int64_t)history_.size() > cfg.sequence.history) history_.pop_front();
+
+  const int D = run_.tok.action_bins->dim();
+  const int K = (int)cfg.sequence.chunk;
+  tok::VlaInput in;
+  in.prompt = prompt_;
+  in.state = obs.state;
+  in.frames.assign(history_.begin(), history_.end());
+  in.actions.assign((size_t)K * D, 0.0f);  // placeholders: only the prefix before the first action block is used
+  tok::Sample s = run_.tok.builder->build_vla(in);
+  const int64_t P = s.prefix_len;
+  std::vector<int64_t> ids(s.ids.begin(), s.ids.begin() + P);
+  Tensor tid = Tensor::from_i64(ids, {1, P});
+  std::vector<std::vector<float>> chunk;
+  NoGradGuard ng;
+  if (opt_.head == "discrete") {
+    nn::ActionDecodeSpec spec;
+    spec.blocks = K;
+    spec.dims = D;
+    spec.start_id = run_.tok.vocab->special(tok::Special::kActStart);
+    spec.end_id = run_.tok.vocab->special(tok::Special::kActEnd);
+    const auto& r = run_.tok.vocab->range(tok::RangeKind::kActionBin);
+    spec.value_lo = r.begin;
+    spec.value_hi = r.end;
+    auto res = nn::decode_actions(run_.model->decoder, tid, spec, nn::DecodeMode::Parallel, true);
+    auto toks = res.tokens.to_vector_i64();
+    for (int k = 0; k < K; ++k) {
+      std::vector<int32_t> bins(D);
+      for (int d = 0; d < D; ++d) bins[d] = run_.tok.vocab->action_bin_of((int32_t)toks[k * D + d]);
+      chunk.push_back(run_.tok.action_bins->decode(bins.data()));
+    }
+  } else {
+    Tensor mask = Tensor::from_u8(tok::causal_mask((int32_t)P), {1, P, P});
+    Rng rng(0);
+    Tensor a = run_.model->predict_actions(tid, mask, {P}, rng).contiguous();  // (1, K, D) normalised
+    const float* p = a.data();
+    for (int k = 0; k < K; ++k) {
+      std::vector<float> v(D);
+      for (int d = 0; d < D; ++d) v[d] = (float)run_.tok.action_bins->unnormalise(std::clamp(p[k * D + d], -1.0f, 1.0f), d);
+      chunk.push_back(v);
+    }
+  }
+  // The gripper is a binary command in LIBERO's action space.
+  if (D == 7)
+    for (auto& v : chunk) v[6] = v[6] > 0 ? 1.0f : -1.0f;
+  model_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ++chunks_;
+  return chunk;
+}
+
+std::vector<float> ModelPolicy::act(const sim::Observation& obs) {
+  if (queue_.empty() || (opt_.replan > 0 && since_plan_ >= opt_.replan)) {
+    auto c = predict_chunk(obs);
+    queue_.assign(c.begin(), c.end());
+    since_plan_ = 0;
+  } else {
+    // Keep the frame history current even while executing a chunk open-loop.
+    const int size = (int)run_.cfg.data.image_size;
+    tok::Frame f;
+    auto front = resized(obs.front, obs.height, obs.width, size);
+    f.front = run_.tok.image->encode({front.data(), size, size, 3});
+    if (run_.cfg.sequence.wrist) {
+      auto wrist = resized(obs.wrist, obs.height, obs.width, size);
+      f.wrist = run_.tok.image->encode({wrist.data(), size, size, 3});
+    }
+    history_.push_back(std::move(f));
+    while ((int64_t)history_.size() > run_.cfg.sequence.history) history_.pop_front();
+  }
+  std::vector<float> a = queue_.front();
+  queue_.pop_front();
+  ++since_plan_;
+  return a;
+}
+
+}  // namespace rynn::train

@@ -1,0 +1,43 @@
+#pragma once
+// A trained run as a sim::Policy: each call to act() returns the next action of the current chunk; a new chunk
+// is predicted from the observation when the chunk is used up (open loop) or every `replan` steps.
+// Continuous head: one forward over the prompt (text, state, M frames), the Action Transformer emits K x D in
+// normalised space, mapped back with the run's action statistics. Discrete head: K action blocks decoded
+// greedily in parallel under the action mask, bins mapped to their centres.
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/policy.h"
+#include "train/trainer.h"
+
+namespace rynn::train {
+
+struct ModelPolicyOptions {
+  std::string head;        // "continuous" | "discrete" | "" (the run's model.head)
+  int64_t replan = 0;      // 0: execute each chunk to its end
+  bool blind = false;      // instruction text blanked (the instruction-blind ablation)
+};
+
+class ModelPolicy : public sim::Policy {
+ public:
+  ModelPolicy(const LoadedRun& run, const std::string& instruction, ModelPolicyOptions opt = {});
+  void reset() override;
+  std::vector<float> act(const sim::Observation& obs) override;
+  // The chunk (K x D raw actions) the model predicts for an observation history ending at `obs`.
+  std::vector<std::vector<float>> predict_chunk(const sim::Observation& obs);
+  double model_seconds() const { return model_s_; }
+  int64_t chunks() const { return chunks_; }
+
+ private:
+  const LoadedRun& run_;
+  ModelPolicyOptions opt_;
+  std::vector<int32_t> prompt_;
+  std::deque<tok::Frame> history_;
+  std::deque<std::vector<float>> queue_;
+  int64_t since_plan_ = 0, chunks_ = 0;
+  double model_s_ = 0;
+};
+
+}  // namespace rynn::train

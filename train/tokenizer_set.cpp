@@ -1,0 +1,107 @@
+#include "train/tokenizer_set.h"
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "core/check.h"
+#include "core/safetensors.h"
+#include "tokenizers/vq_image_tokenizer.h"
+
+namespace rynn::train {
+
+namespace fs = std::filesystem;
+
+tok::SequenceConfig sequence_config(const RunConfig& cfg) {
+  tok::SequenceConfig s;
+  s.wrist = cfg.sequence.wrist;
+  s.state = cfg.sequence.state;
+  s.history = (int32_t)cfg.sequence.history;
+  s.chunk = (int32_t)cfg.sequence.chunk;
+  s.row_breaks = cfg.sequence.row_breaks;
+  s.target_bin_centres = cfg.sequence.target_bin_centres;
+  return s;
+}
+
+void TokenizerSet::finish(const RunConfig& cfg) {
+  tok::VocabConfig vc;
+  vc.text_size = bpe.size();
+  vc.codebook_size = image->codebook_size();
+  vc.state_bins = 256;
+  vc.action_bins = 256;
+  vocab = std::make_unique<tok::Vocab>(vc);
+  builder = std::make_unique<tok::SequenceBuilder>(*vocab, sequence_config(cfg), cfg.sequence.state ? state_bins.get() : nullptr,
+                                                   *action_bins);
+  wm_prompt = bpe.encode(tok::kWmPrompt);
+}
+
+TokenizerSet TokenizerSet::build(const RunConfig& cfg, const std::vector<data::Episode>& train_eps,
+                                 std::shared_ptr<const tok::ImageTokenizer> image) {
+  TokenizerSet t;
+  std::vector<std::string> corpus{tok::kWmPrompt};
+  std::vector<float> states, actions;
+  int sd = train_eps.at(0).state_dim, ad = train_eps.at(0).action_dim;
+  int64_t frames = 0;
+  for (auto& e : train_eps) {
+    corpus.push_back(tok::vla_prompt(e.instruction));
+    if (e.state_dim != sd || e.action_dim != ad)
+      throw_error("episodes disagree on state/action dimensions (", sd, "/", ad, " vs ", e.state_dim, "/", e.action_dim, ")");
+    states.insert(states.end(), e.state.begin(), e.state.end());
+    actions.insert(actions.end(), e.actions.begin(), e.actions.end());
+    frames += e.length;
+  }
+  tok::BpeTrainConfig bc;
+  bc.vocab_size = (int32_t)cfg.sequence.text_vocab;
+  t.bpe = tok::Bpe::train(corpus, bc);
+  t.state_bins = std::make_unique<tok::BinTokenizer>(tok::compute_bin_stats(states.data(), frames, sd, {}, "state"));
+  t.action_bins = std::make_unique<tok::BinTokenizer>(tok::compute_bin_stats(actions.data(), frames, ad, {}, "action"));
+  t.image = std::move(image);
+  t.finish(cfg);
+  return t;
+}
+
+TokenizerSet TokenizerSet::load(const RunConfig& cfg, const std::string& dir, std::shared_ptr<const tok::ImageTokenizer> image) {
+  TokenizerSet t;
+  t.bpe = tok::Bpe::load((fs::path(dir) / "tokenizer.json").string());
+  t.state_bins = std::make_unique<tok::BinTokenizer>(tok::BinTokenizer::load((fs::path(dir) / "state_bins.json").string()));
+  t.action_bins = std::make_unique<tok::BinTokenizer>(tok::BinTokenizer::load((fs::path(dir) / "action_bins.json").string()));
+  t.image = std::move(image);
+  t.finish(cfg);
+  return t;
+}
+
+void TokenizerSet::save(const std::string& dir) const {
+  fs::create_directories(dir);
+  bpe.save((fs::path(dir) / "tokenizer.json").string());
+  state_bins->save((fs::path(dir) / "state_bins.json").string());
+  action_bins->save((fs::path(dir) / "action_bins.json").string());
+  write_file_atomic((fs::path(dir) / "vocab.json").string(), vocab->to_json().dump(2) + "\n");
+}
+
+std::vector<int32_t> TokenizerSet::prompt_ids(const std::string& instruction) const {
+  return bpe.encode(tok::vla_prompt(instruction));
+}
+
+data::TokenizedEpisode TokenizerSet::encode(const data::Episode& e, bool wrist) const {
+  data::TokenizedEpisode t;
+  t.vla_prompt = prompt_ids(e.instruction);
+  t.state_dim = e.state_dim;
+  t.action_dim = e.action_dim;
+  t.state = e.state;
+  t.actions = e.actions;
+  const size_t frame = (size_t)e.height * e.width * 3;
+  std::vector<tok::ImageView> fv, wv;
+  for (int64_t i = 0; i < e.length; ++i) {
+    fv.push_back({e.front.data() + i * frame, e.height, e.width, 3});
+    if (wrist) wv.push_back({e.wrist.data() + i * frame, e.height, e.width, 3});
+  }
+  if (auto* vq = dynamic_cast<const tok::VqImageTokenizer*>(image.get())) {  // one network pass per 32 frames
+    t.front = vq->encode_batch(fv);
+    if (wrist) t.wrist = vq->encode_batch(wv);
+    return t;
+  }
+  for (auto& v : fv) t.front.push_back(image->encode(v));
+  for (auto& v : wv) t.wrist.push_back(image->encode(v));
+  return t;
+}
+
+}  // namespace rynn::train

@@ -1,0 +1,46 @@
+#pragma once
+// The four tokenizers of a run and their shared vocabulary, saved in <run>/tokenizer/:
+//   tokenizer.json (byte-level BPE trained on the instructions and prompts), state_bins.json,
+//   action_bins.json (statistics of the training episodes), vocab.json (the id layout, for inspection);
+// the image tokenizer (VQ-GAN) lives in its own directory (vq.dir) and is shared by runs.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "data/episode.h"
+#include "data/sampler.h"
+#include "tokenizers/bins.h"
+#include "tokenizers/bpe.h"
+#include "tokenizers/image_codes.h"
+#include "tokenizers/sequence.h"
+#include "tokenizers/vocab.h"
+#include "train/run_config.h"
+
+namespace rynn::train {
+
+struct TokenizerSet {
+  tok::Bpe bpe;
+  std::unique_ptr<tok::BinTokenizer> state_bins, action_bins;
+  std::shared_ptr<const tok::ImageTokenizer> image;
+  std::unique_ptr<tok::Vocab> vocab;
+  std::unique_ptr<tok::SequenceBuilder> builder;
+  std::vector<int32_t> wm_prompt;
+
+  // Trains the BPE and computes the bin statistics from the training episodes.
+  static TokenizerSet build(const RunConfig& cfg, const std::vector<data::Episode>& train_eps,
+                            std::shared_ptr<const tok::ImageTokenizer> image);
+  static TokenizerSet load(const RunConfig& cfg, const std::string& dir, std::shared_ptr<const tok::ImageTokenizer> image);
+  void save(const std::string& dir) const;
+
+  // Every frame encoded by the image tokenizer, the prompt tokenized.
+  data::TokenizedEpisode encode(const data::Episode& e, bool wrist) const;
+  std::vector<int32_t> prompt_ids(const std::string& instruction) const;
+
+ private:
+  void finish(const RunConfig& cfg);
+};
+
+tok::SequenceConfig sequence_config(const RunConfig& cfg);
+
+}  // namespace rynn::train
