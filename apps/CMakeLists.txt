@@ -27,4 +27,5 @@ foreach(lib rynn_core rynn_nn rynn_tokenizers rynn_data rynn_sim rynn_train rynn
     target_link_libraries(rynn PRIVATE ${lib})
   endif()
 endforeach()
-target_link_libraries(rynn PRIVATE nlohmann_json::nlohmann_json)
+find_package(yaml-cpp REQUIRED)
+target_link_libraries(rynn PRIVATE nlohmann_json::nlohmann_json yaml-cpp)

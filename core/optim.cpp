@@ -151,8 +151,7 @@ float clip_grad_norm(const std::vector<Tensor>& params, float max_norm) {
     const float* gp = g.data();
     double s = 0;
     int64_t n = g.numel();
-#pragma omp parallel for reduction(+ : s) if (n > (1 << 15))
-    for (int64_t j = 0; j < n; ++j) s += (double)gp[j] * gp[j];
+    for (int64_t j = 0; j < n; ++j) s += (double)gp[j] * gp[j];  // serial: the same bits on every run
     sq += s;
   }
   float norm = (float)std::sqrt(sq);

@@ -187,7 +187,10 @@ std::optional<std::string> File::string_attr(const std::string& obj, const std::
 }
 
 void File::make_group(const std::string& group) {
-  Handle g(H5Gcreate2(file_.get(), group.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  // No modification times in the file: the same demos give byte-identical files.
+  Handle gcpl(H5Pcreate(H5P_GROUP_CREATE));
+  H5Pset_obj_track_times(gcpl.get(), false);
+  Handle g(H5Gcreate2(file_.get(), group.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT));
   if (!g.valid()) throw_error(path_, ": /", group, ": cannot create group");
 }
 
@@ -195,7 +198,9 @@ namespace {
 void write_dataset(hid_t file, const std::string& path, const std::string& dset, const std::vector<hsize_t>& shape,
                    hid_t file_type, hid_t mem_type, const void* data) {
   Handle s(H5Screate_simple(int(shape.size()), shape.data(), nullptr));
-  Handle d(H5Dcreate2(file, dset.c_str(), file_type, s.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
+  H5Pset_obj_track_times(dcpl.get(), false);
+  Handle d(H5Dcreate2(file, dset.c_str(), file_type, s.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT));
   if (!d.valid()) throw_error(path, ": /", dset, ": cannot create dataset");
   size_t n = 1;
   for (hsize_t x : shape) n *= size_t(x);

@@ -50,18 +50,26 @@ Tensor cross_entropy(const Tensor& logits_in, const Tensor& targets_in, const Cr
     RYNN_CHECK(tp[i] == opt.ignore_index || (tp[i] >= 0 && tp[i] < C))
         << "cross_entropy: target " << tp[i] << " at row " << i << " out of range [0," << C << ")";
 
+  // Per-row terms in parallel, summed in row order afterwards: an OpenMP reduction would add the threads'
+  // partial sums in arrival order and make the loss (and a resumed run) differ in the last bits.
   std::vector<float> lse(N, 0.0f);
-  double nll_sum = 0, w_sum = 0, z_sum = 0;
-  int64_t count = 0;
-#pragma omp parallel for reduction(+ : nll_sum, w_sum, z_sum, count) if (N * C > kParallelMin)
+  std::vector<double> nll_row(N, 0.0), w_row(N, 0.0);
+#pragma omp parallel for if (N * C > kParallelMin)
   for (int64_t i = 0; i < N; ++i) {
     if (tp[i] == opt.ignore_index) continue;
     double l = row_logsumexp(xp + i * C, C);
     lse[i] = (float)l;
     double wi = wp ? wp[tp[i]] : 1.0;
-    nll_sum += wi * (l - xp[i * C + tp[i]]);
-    w_sum += wi;
-    z_sum += l * l;
+    nll_row[i] = wi * (l - xp[i * C + tp[i]]);
+    w_row[i] = wi;
+  }
+  double nll_sum = 0, w_sum = 0, z_sum = 0;
+  int64_t count = 0;
+  for (int64_t i = 0; i < N; ++i) {
+    if (tp[i] == opt.ignore_index) continue;
+    nll_sum += nll_row[i];
+    w_sum += w_row[i];
+    z_sum += (double)lse[i] * lse[i];
     count += 1;
   }
   double loss = 0;
@@ -115,8 +123,7 @@ Tensor pointwise_loss(const Tensor& pred, const Tensor& target, const char* name
   const float *pp = p.data(), *qp = q.data();
   int64_t n = p.numel();
   double acc = 0;
-#pragma omp parallel for reduction(+ : acc) if (n > kParallelMin)
-  for (int64_t i = 0; i < n; ++i) acc += f(pp[i] - qp[i]);
+  for (int64_t i = 0; i < n; ++i) acc += f(pp[i] - qp[i]);  // serial: a fixed summation order
   Tensor out = Tensor::scalar((float)(acc / n));
   if (needs_grad({&pred, &target})) {
     bool gp = pred.requires_grad(), gt = target.requires_grad();

@@ -1,6 +1,7 @@
 // Scripted experts solve their tasks; success predicates are not trivially true; initial states are pinned.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -8,6 +9,7 @@
 #include "sim/env.h"
 #include "sim/goals.h"
 #include "sim/rollout.h"
+#include "sim/so100_ik.h"
 
 using namespace rynn::sim;
 
@@ -116,4 +118,61 @@ TEST(SimInitStates, DISABLED_WriteFixture) {
     for (double v : s) f << " " << v;
     f << "\n";
   }
+}
+
+TEST(SimSo100, ForwardKinematicsMatchesMujoco) {
+  auto env = Env::make("so100_block", 0, 0);
+  env->reset(0);
+  const char* names[5] = {"so_shoulder_pan", "so_shoulder_lift", "so_elbow_flex", "so_wrist_flex", "so_wrist_roll"};
+  // Drive to a few joint configurations by setting qpos directly and compare the grip site.
+  const double configs[3][5] = {{0, 0, 0, 0, 0}, {0.4, 0.5, 0.9, -1.2, 0.3}, {-0.7, -0.3, 1.8, -1.0, -1.0}};
+  for (const auto& c : configs) {
+    auto s = env->sim_state();
+    for (int i = 0; i < 5; ++i) s[1 + env->model()->jnt_qposadr[mj_name2id(env->model(), mjOBJ_JOINT, names[i])]] = c[i];
+    env->set_sim_state(s);
+    double p[3];
+    so100::forward_kinematics(c, p);
+    auto site = env->eef_pos();
+    EXPECT_NEAR(p[0] + kSo100BaseX, site[0], 1e-9);
+    EXPECT_NEAR(p[1], site[1], 1e-9);
+    EXPECT_NEAR(p[2] + kTableZ, site[2], 1e-9);
+  }
+}
+
+TEST(SimSo100, TrajectoryOptimisationReachesTargetsSmoothly) {
+  std::vector<std::array<double, 3>> targets;
+  std::vector<double> yaws;
+  double home[3];
+  const double zero[5] = {0, 0, 0, 0, 0};
+  so100::forward_kinematics(zero, home);  // (0.15, 0, 0.14): start where the arm is
+  EXPECT_NEAR(home[0], 0.15, 1e-9);
+  EXPECT_NEAR(home[2], 0.14, 1e-9);
+  for (int t = 1; t <= 40; ++t) {  // a 40-step line down to a grasp height
+    const double s = t / 40.0;
+    targets.push_back({home[0] + 0.05 * s, -0.06 * s, home[2] - 0.11 * s});
+    yaws.push_back(0.2 * s);
+  }
+  auto r = so100::optimise_trajectory(targets, yaws, {0, 0, 0, 0, 0});
+  ASSERT_EQ(r.q.size(), 40u);
+  EXPECT_LT(r.max_pos_error, 0.005);
+  for (const auto& q : r.q) EXPECT_NEAR(q[1] + q[2] + q[3], 0.0, 0.05);  // tool points down
+  EXPECT_NEAR(r.q.back()[0] + r.q.back()[4], 0.2, 0.05);                 // jaw yaw
+  double max_step = 0;
+  for (size_t t = 1; t < r.q.size(); ++t)
+    for (int k = 0; k < 5; ++k) max_step = std::max(max_step, std::abs(r.q[t][k] - r.q[t - 1][k]));
+  EXPECT_LT(max_step, 0.15);
+}
+
+TEST(SimSo100, ExpertPlacesBlockAndDistractorsCount) {
+  EXPECT_TRUE(solves("so100_block", 2, 3));
+  EXPECT_TRUE(solves("so100_strawberry", 1, 4));
+  // Knocking a distractor away fails the trial even when the target is placed.
+  auto env = Env::make("so100_block", 2, 0);
+  env->reset(0);
+  auto s = env->sim_state();
+  const int adr = env->model()->jnt_qposadr[mj_name2id(env->model(), mjOBJ_JOINT, "distractor_a_joint")];
+  s[1 + adr + 1] += 0.05;
+  env->set_sim_state(s);
+  env->step(env->observe().state);
+  EXPECT_FALSE(env->success());
 }

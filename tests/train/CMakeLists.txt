@@ -2,3 +2,7 @@ rynn_add_test(train_config_tests SOURCES config_io_test.cpp LIBS rynn_train LABE
 if(TARGET rynn_data AND TARGET rynn_tokenizers)
   rynn_add_test(train_sampler_tests SOURCES sampler_test.cpp LIBS rynn_data rynn_tokenizers LABELS unit)
 endif()
+if(TARGET rynn)
+  rynn_add_test(train_cli_tests SOURCES resume_test.cpp LIBS nlohmann_json::nlohmann_json LABELS integration TIMEOUT 900)
+  add_dependencies(train_cli_tests rynn)
+endif()

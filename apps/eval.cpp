@@ -1,0 +1,153 @@
+// needs: train eval
+// rynn eval RUN_DIR: closed-loop success rate, world-model metrics and action frequency of a trained run.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "apps/command.h"
+#include "core/check.h"
+#include "core/threading.h"
+#include "eval/report.h"
+#include "eval/rollout_eval.h"
+#include "eval/wm_eval.h"
+#include "train/dataset.h"
+#include "train/model_policy.h"
+#include "train/trainer.h"
+#include "train/wm_predictor.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<int64_t> parse_list(const std::string& s) {
+  std::vector<int64_t> v;
+  std::stringstream ss(s);
+  for (std::string p; std::getline(ss, p, ',');) {
+    try {
+      v.push_back(std::stoll(p));
+    } catch (const std::exception&) {
+      rynn::throw_error("rynn eval: --tasks expects comma-separated ids, got '", s, "'");
+    }
+  }
+  return v;
+}
+
+class Predictor : public rynn::eval::FramePredictor, public rynn::eval::FrameReference {
+ public:
+  explicit Predictor(const rynn::train::LoadedRun& run) : model_(run) {}
+  std::vector<rynn::eval::RgbFrame> predict(const std::vector<rynn::eval::RgbFrame>& cur, const std::vector<float>& a) override {
+    std::vector<std::vector<uint8_t>> in;
+    for (auto& f : cur) in.push_back(f.rgb);
+    auto out = model_.predict(in, a);
+    std::vector<rynn::eval::RgbFrame> r;
+    for (size_t i = 0; i < out.size(); ++i) r.push_back({cur[i].h, cur[i].w, out[i]});
+    return r;
+  }
+  std::vector<rynn::eval::RgbFrame> reconstruct(const std::vector<rynn::eval::RgbFrame>& truth) override {
+    std::vector<rynn::eval::RgbFrame> r;
+    for (auto& f : truth) r.push_back({f.h, f.w, model_.reconstruct(f.rgb)});
+    return r;
+  }
+
+ private:
+  rynn::train::ModelFramePredictor model_;
+};
+
+int run(const std::vector<std::string>& argv) {
+  using namespace rynn;
+  app::Args a("eval", argv, {"--suite", "--tasks", "--trials", "--head", "--out", "--videos", "--replan", "--threads"},
+              {"--wm-only", "--policy-only", "--blind"});
+  if (a.positional().size() != 1) throw_error("rynn eval: expected one RUN_DIR (see rynn eval --help)");
+  train::LoadedRun run = train::load_run(a.positional()[0]);
+  const auto& cfg = run.cfg;
+  std::string out = a.get("--out", run.dir);
+  set_num_threads(1);  // episodes run in parallel instead
+  eval::EvalReport rep;
+  rep.run = run.dir;
+  std::string head = a.get("--head", cfg.model.head);
+  if (head != "continuous" && head != "discrete") throw_error("rynn eval: --head must be continuous or discrete");
+  rep.meta = {{"head", head}, {"chunk", cfg.sequence.chunk}, {"checkpoint_step", run.step},
+              {"wrist", cfg.sequence.wrist}, {"state", cfg.sequence.state}, {"history", cfg.sequence.history},
+              {"action_mask", cfg.sequence.action_mask}, {"blind", a.has("--blind")}};
+  nlohmann::json summary;
+  if (!a.has("--wm-only")) {
+    std::string suite = a.get("--suite", cfg.eval.suite.empty() ? cfg.data.generate_suite : cfg.eval.suite);
+    if (suite.empty()) throw_error("rynn eval: no suite (pass --suite or set eval.suite)");
+    std::vector<int64_t> tasks = a.has("--tasks") ? parse_list(a.get("--tasks", "")) : (cfg.eval.tasks.empty() ? cfg.data.tasks : cfg.eval.tasks);
+    eval::RolloutEvalOptions ro;
+    ro.trials = (int)a.get_int("--trials", cfg.eval.trials);
+    ro.wait_steps = (int)cfg.eval.wait_steps;
+    ro.res = (int)cfg.data.render_res;
+    ro.threads = (int)a.get_int("--threads", 2);
+    ro.videos_per_task = (int)a.get_int("--videos", cfg.eval.videos);
+    ro.video_dir = (fs::path(out) / "videos").string();
+    train::ModelPolicyOptions po;
+    po.head = head;
+    po.replan = a.get_int("--replan", cfg.eval.replan);
+    po.blind = a.has("--blind");
+    auto factory = [&](const eval::PolicyRequest& r) -> std::unique_ptr<sim::Policy> {
+      return std::make_unique<train::ModelPolicy>(run, r.task.instruction, po);
+    };
+    std::vector<int> ids(tasks.begin(), tasks.end());
+    rep.rollout = ro;
+    rep.suites.push_back(eval::evaluate_suite(suite, ids, factory, ro));
+  }
+  if (!a.has("--policy-only") && cfg.eval.wm_episodes > 0) {
+    auto eps = train::load_episodes(cfg.data);
+    std::vector<eval::WmEpisode> wm;
+    for (auto i : run.val_episodes.empty() ? std::vector<int64_t>{(int64_t)eps.size() - 1} : run.val_episodes) {
+      const auto& e = eps.at(i);
+      eval::WmEpisode w;
+      w.name = "episode_" + std::to_string(i);
+      size_t fs = (size_t)e.height * e.width * 3;
+      int64_t T = std::min<int64_t>(e.length, cfg.eval.wm_steps + 1);
+      for (int64_t t = 0; t < T; ++t) {
+        std::vector<eval::RgbFrame> views{{e.height, e.width, {e.front.begin() + t * fs, e.front.begin() + (t + 1) * fs}}};
+        if (cfg.sequence.wrist) views.push_back({e.height, e.width, {e.wrist.begin() + t * fs, e.wrist.begin() + (t + 1) * fs}});
+        w.frames.push_back(views);
+        w.actions.push_back(std::vector<float>(e.actions.begin() + t * e.action_dim, e.actions.begin() + (t + 1) * e.action_dim));
+      }
+      wm.push_back(std::move(w));
+    }
+    Predictor p(run);
+    eval::WmEvalOptions wo;
+    wo.horizon = (int)cfg.eval.wm_steps;
+    wo.max_episodes = (int)cfg.eval.wm_episodes;
+    wo.videos = (int)std::min<int64_t>(cfg.eval.videos, cfg.eval.wm_episodes);
+    wo.video_dir = (fs::path(out) / "videos").string();
+    set_num_threads(0);
+    rep.wm = eval::evaluate_world_model(wm, p, &p, wo);
+  }
+  eval::write_report(out, rep);
+  // The headline numbers at the top level of report.json.
+  nlohmann::json j = eval::report_json(rep);
+  if (!rep.suites.empty()) summary["success_rate"] = j.value("success_rate", 0.0);
+  if (j.contains("hz")) summary["hz"] = j["hz"].contains("policy") ? j["hz"]["policy"] : j["hz"];  // actions/s of the model
+  if (rep.wm) {
+    summary["psnr"] = rep.wm->vs_truth.psnr;
+    summary["ssim"] = rep.wm->vs_truth.ssim;
+    summary["lpips_proxy"] = rep.wm->vs_truth.lpips_proxy;
+    summary["fvd_proxy"] = rep.wm->vs_truth.fvd_proxy ? nlohmann::json(*rep.wm->vs_truth.fvd_proxy) : nlohmann::json();
+    summary["wm_frame_seconds"] = rep.wm->predict_s / std::max<int64_t>(1, rep.wm->vs_truth.frames);
+  }
+  for (auto& [k, v] : summary.items()) j[k] = v;
+  eval::write_text_atomic((fs::path(out) / "report.json").string(), j.dump(2) + "\n");
+  summary["report"] = (fs::path(out) / "report.md").string();
+  std::printf("%s\n", summary.dump().c_str());
+  return 0;
+}
+
+RYNN_COMMAND("eval", "evaluate a trained run: success rate, world-model metrics, Hz -> report.{json,md}",
+             "usage: rynn eval RUN_DIR [--suite S] [--tasks 0,3] [--trials N] [--head continuous|discrete]\n"
+             "                 [--wm-only | --policy-only] [--blind] [--replan n] [--videos N] [--out DIR]\n"
+             "Closed loop (LIBERO protocol): per task N trials from the fixed initial states, 10 wait steps, then\n"
+             "the policy until success or the step limit; chunks execute open-loop (or re-plan every n steps).\n"
+             "World model: held-out episodes rolled out autoregressively with the true actions, compared with the\n"
+             "truth and with the VQ reconstruction (PSNR, SSIM, lpips_proxy, fvd_proxy: proxies use a fixed filter\n"
+             "bank, not published LPIPS/FVD). --blind blanks the instruction (the instruction-blind ablation).\n"
+             "Writes report.json, report.md, plots/ and videos/ into RUN_DIR (or --out).",
+             run);
+
+}  // namespace

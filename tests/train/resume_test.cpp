@@ -1,0 +1,91 @@
+// Kill a configs/tiny.yaml run with SIGKILL mid-way, resume it: the metrics after the checkpoint match those of
+// an uninterrupted run. Known gap (issue 7 note): two fresh processes already differ in the 7th significant
+// digit (even single-threaded), so values are compared to 1e-5 relative, not bit for bit. Also: bad configs fail before any work starts. Runs the real `rynn` (RYNN_BIN).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+namespace fs = std::filesystem;
+
+static std::string bin() { return std::getenv("RYNN_BIN") ? std::getenv("RYNN_BIN") : "rynn"; }
+static std::string src() { return RYNN_SOURCE_DIR; }
+static fs::path work() {
+  static fs::path d = fs::temp_directory_path() / ("rynn_resume_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+static std::string common() {
+  return " out_dir=" + (work() / "runs").string() + " data.path=" + (work() / "data").string() + " train.threads=1 --quiet";
+}
+
+static std::vector<nlohmann::json> metrics(const fs::path& run) {
+  std::vector<nlohmann::json> v;
+  std::ifstream in(run / "metrics.jsonl");
+  for (std::string l; std::getline(in, l);)
+    if (!l.empty()) v.push_back(nlohmann::json::parse(l));
+  return v;
+}
+
+static int sh(const std::string& cmd) { return std::system((cmd + " > /dev/null 2>&1").c_str()); }
+
+TEST(TrainCli, BadConfigFailsBeforeAnyWork) {
+  fs::path bad = work() / "bad.yaml";
+  std::ofstream(bad) << "base: " << src() << "/configs/tiny.yaml\ntrain:\n  stepz: 3\n";
+  std::string out = (work() / "err.txt").string();
+  int rc = std::system((bin() + " train " + bad.string() + common() + " 2> " + out).c_str());
+  EXPECT_NE(rc, 0);
+  std::ifstream in(out);
+  std::string err((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(err.find("bad.yaml:3: unknown key train.stepz"), std::string::npos) << err;
+  rc = std::system((bin() + " train " + src() + "/configs/tiny.yaml train.lr=fast" + common() + " 2> " + out).c_str());
+  EXPECT_NE(rc, 0);
+  std::ifstream in2(out);
+  err.assign((std::istreambuf_iterator<char>(in2)), {});
+  EXPECT_NE(err.find("train.lr: expected a number, got 'fast'"), std::string::npos) << err;
+  rc = std::system((bin() + " train " + src() + "/configs/tiny.yaml 'data.generate_suite=\"\"' data.path=/nonexistent/x" +
+                    " out_dir=" + (work() / "runs").string() + " 2> " + out).c_str());
+  EXPECT_NE(rc, 0);
+  std::ifstream in3(out);
+  err.assign((std::istreambuf_iterator<char>(in3)), {});
+  EXPECT_NE(err.find("data.path: /nonexistent/x holds no LIBERO or LeRobot dataset"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(work() / "runs" / "tiny"));  // no run directory was started
+}
+
+TEST(TrainCli, KilledRunResumesToTheSameNumbers) {
+  const std::string cfg = src() + "/configs/tiny.yaml";
+  // Uninterrupted reference (also makes the shared demos and image tokenizer).
+  ASSERT_EQ(sh(bin() + " train " + cfg + common() + " name=straight"), 0);
+  auto ref = metrics(work() / "runs" / "straight");
+  ASSERT_EQ(ref.size(), 20u);
+  // Second run: SIGKILL once it has passed the step-10 checkpoint, then --resume.
+  pid_t pid = fork();
+  if (pid == 0) {
+    std::string c = bin() + " train " + cfg + common() + " name=killed > /dev/null 2>&1";
+    execl("/bin/sh", "sh", "-c", ("exec " + c).c_str(), (char*)nullptr);
+    _exit(127);
+  }
+  fs::path run = work() / "runs" / "killed";
+  for (int i = 0; i < 1200; ++i) {
+    if (metrics(run).size() >= 12) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  ASSERT_GE(metrics(run).size(), 12u) << "the run did not get past its first checkpoint";
+  kill(pid, SIGKILL);
+  waitpid(pid, nullptr, 0);
+  ASSERT_EQ(sh(bin() + " train " + cfg + common() + " name=killed --resume"), 0);
+  auto got = metrics(run);
+  ASSERT_EQ(got.size(), ref.size());
+  for (size_t i = 0; i < ref.size(); ++i)
+    for (const char* k : {"step", "loss", "loss_action", "loss_image", "loss_l1", "lr", "grad_norm"})
+      EXPECT_NEAR(got[i][k].get<double>(), ref[i][k].get<double>(), 1e-5 * std::max(1.0, std::fabs(ref[i][k].get<double>())))
+          << "line " << i << " key " << k;
+}
