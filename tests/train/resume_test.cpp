@@ -13,6 +13,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <thread>
+#include <algorithm>
 
 namespace fs = std::filesystem;
 
@@ -88,4 +89,27 @@ TEST(TrainCli, KilledRunResumesToTheSameNumbers) {
     for (const char* k : {"step", "loss", "loss_action", "loss_image", "loss_l1", "lr", "grad_norm"})
       EXPECT_NEAR(got[i][k].get<double>(), ref[i][k].get<double>(), 1e-5 * std::max(1.0, std::fabs(ref[i][k].get<double>())))
           << "line " << i << " key " << k;
+}
+
+TEST(EvalCli, RunDirectoryWithoutCheckpointsIsOneClearError) {
+  fs::path empty = work() / "not_a_run";
+  fs::create_directories(empty);
+  std::string out = (work() / "eval_err.txt").string();
+  int rc = std::system((bin() + " eval " + empty.string() + " 2> " + out).c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 1);
+  std::ifstream in(out);
+  std::string err((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(err.find("not a run directory (no config.yaml)"), std::string::npos) << err;
+  // A run directory with its config but no checkpoint yet.
+  fs::path run = work() / "no_ckpt";
+  fs::create_directories(run);
+  fs::copy_file(src() + "/configs/tiny.yaml", run / "config.yaml", fs::copy_options::overwrite_existing);
+  std::ofstream(run / "config.yaml", std::ios::app) << "";
+  rc = std::system((bin() + " eval " + run.string() + " 2> " + out).c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 1);
+  std::ifstream in2(out);
+  err.assign((std::istreambuf_iterator<char>(in2)), {});
+  EXPECT_NE(err.find("no checkpoint"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;  // one line
+  EXPECT_FALSE(fs::exists(run / "report.json"));
 }

@@ -114,7 +114,9 @@ TEST(Sampler, LabelsAlignWithIdsAndPaddingIsInert) {
       }
     }
     EXPECT_EQ(b.is_vla[i], smp.kind == tok::SampleKind::kVla);
-    if (b.is_vla[i]) EXPECT_EQ(b.prefix_len[i], smp.prefix_len);
+    if (b.is_vla[i]) {
+      EXPECT_EQ(b.prefix_len[i], smp.prefix_len);
+    }
   }
   // Some sample is shorter than the batch: its padding rows attend only to themselves.
   const uint8_t* m = b.mask.data_u8();
