@@ -1,6 +1,7 @@
 #include "core/storage.h"
 
 #include <cstdlib>
+#include <cstring>
 #include <mutex>
 #include <new>
 #include <vector>
@@ -25,6 +26,16 @@ Pool& pool() {
   static Pool* p = new Pool();  // never destroyed: tensors may outlive static destruction order
   return *p;
 }
+// RYNN_POISON_MEMORY=1 fills every new storage with 0xFF bytes (a float NaN), the way MALLOC_PERTURB_ does for
+// malloc: a kernel that reads an element it never wrote then shows up as NaN instead of as a silent, history-
+// dependent value. Read once; meant for tests and debugging.
+bool poison_memory() {
+  static const bool on = [] {
+    const char* v = std::getenv("RYNN_POISON_MEMORY");
+    return v && *v && *v != '0';
+  }();
+  return on;
+}
 int size_class(size_t bytes, size_t* cap) {
   size_t c = 64;
   int k = 0;
@@ -39,6 +50,12 @@ int size_class(size_t bytes, size_t* cap) {
 
 Storage::Storage(size_t bytes) : bytes_(bytes) {
   if (bytes == 0) bytes = 1;
+  struct Poison {  // runs when the constructor returns, whichever branch found the block
+    Storage* s;
+    ~Poison() {
+      if (poison_memory() && s->data_) std::memset(s->data_, 0xFF, s->bytes_);
+    }
+  } poison{this};
   int k = size_class(bytes, &capacity_);
   Pool& p = pool();
   if (capacity_ <= kMaxCached) {

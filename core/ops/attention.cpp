@@ -6,7 +6,7 @@
 // Each (b, h) is one task of an OpenMP loop; inside it the query rows are processed in blocks of kRowBlock rows,
 // and only the key columns [c0, c1) that some row of the block may see are touched (a causal mask skips the
 // upper triangle). Per block:
-//   forward:  S = scale Q K^T (Eigen GEMM, single-threaded inside the parallel loop), masked, P = softmax(S),
+//   forward:  S = scale Q K^T (core GEMM, single-threaded inside the parallel loop), masked, P = softmax(S),
 //             O = P V, lse = max + log(sum) saved per row.
 //   backward: P = exp(scale Q K^T - lse) recomputed, D = rowsum(dO * O),
 //             dV += P^T dO, dP = dO V^T, dS = P * (dP - D), dQ = scale dS K, dK += scale dS^T Q.
@@ -16,7 +16,7 @@
 
 #include <omp.h>
 
-#include <Eigen/Core>
+#include "core/ops/row_math.h"
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -105,13 +105,12 @@ AttnPlan make_plan(const Tensor& q, const Tensor& k, const Tensor& v, const Tens
 // Row i of the block: s (nc) holds scale q.k for columns [c0, c0 + nc). Masked entries become exactly 0.
 // Forward (lse_in == nullptr): s = softmax(s), returns lse. Backward: s = exp(s - *lse_in).
 float probabilities(float* s, const uint8_t* m, int64_t nc, const float* lse_in) {
-  Eigen::Map<Eigen::ArrayXf> sm(s, nc);
   if (lse_in) {
     if (*lse_in == kNegInf) {
-      sm.setZero();
+      std::fill(s, s + nc, 0.0f);
       return kNegInf;
     }
-    sm = (sm - *lse_in).exp();
+    exp_shift(s, *lse_in, 1.0f, s, nc);
     if (m)
       for (int64_t j = 0; j < nc; ++j) s[j] = m[j] ? s[j] : 0.0f;
     return *lse_in;
@@ -123,17 +122,18 @@ float probabilities(float* s, const uint8_t* m, int64_t nc, const float* lse_in)
       mx = std::max(mx, s[j]);
     }
   } else {
-    mx = sm.maxCoeff();
+    mx = max_f32(s, nc);
   }
   if (mx == kNegInf) {  // fully masked row
-    sm.setZero();
+    std::fill(s, s + nc, 0.0f);
     return kNegInf;
   }
-  sm = (sm - mx).exp();
+  exp_shift(s, mx, 1.0f, s, nc);
   if (m)
     for (int64_t j = 0; j < nc; ++j) s[j] = m[j] ? s[j] : 0.0f;
-  float sum = sm.sum();
-  sm *= 1.0f / sum;
+  float sum = (float)sum_f64(s, nc);
+  float inv = 1.0f / sum;
+  for (int64_t j = 0; j < nc; ++j) s[j] *= inv;
   return mx + std::log(sum);
 }
 
@@ -219,9 +219,10 @@ Tensor attention(const Tensor& q_in, const Tensor& k_in, const Tensor& v_in, con
             gemm(true, false, nc, Dh, nr, 1.0f, P, nc, dob, Dh, 1.0f, dvh + c0 * Dh, Dh);           // dV += P^T dO
             gemm(false, true, nr, nc, Dh, 1.0f, dob, Dh, vh + c0 * V.st, V.st, 0.0f, dP, nc);        // dP = dO V^T
             for (int64_t i = 0; i < nr; ++i) {                                                        // dS
-              Eigen::Map<Eigen::ArrayXf> ds(dP + i * nc, nc);
-              Eigen::Map<const Eigen::ArrayXf> pr(P + i * nc, nc);
-              ds = pr * (ds - dvec[r0 + i]);
+              float* ds = dP + i * nc;
+              const float* pr = P + i * nc;
+              const float dv = dvec[r0 + i];
+              for (int64_t j = 0; j < nc; ++j) ds[j] = pr[j] * (ds[j] - dv);
             }
             gemm(false, false, nr, Dh, nc, pl.scale, dP, nc, kh + c0 * K.st, K.st, 0.0f, dqh + r0 * Dh, Dh);
             gemm(true, false, nc, Dh, nr, pl.scale, dP, nc, qh + r0 * Q.st, Q.st, 1.0f, dkh + c0 * Dh, Dh);

@@ -1,7 +1,6 @@
 // Losses, forward and backward side by side.
 #include "core/ops/loss.h"
 
-#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,6 +8,7 @@
 
 #include "core/autograd.h"
 #include "core/check.h"
+#include "core/ops/row_math.h"
 #include "core/ops/shape_ops.h"
 
 namespace rynn {
@@ -18,9 +18,11 @@ constexpr int64_t kParallelMin = 1 << 14;
 
 // log(sum(exp(row))) of one contiguous row, max subtracted.
 double row_logsumexp(const float* x, int64_t n) {
-  Eigen::Map<const Eigen::ArrayXf> xm(x, n);
-  float m = xm.maxCoeff();
-  return (double)m + std::log((xm - m).exp().cast<double>().sum());
+  float m = max_f32(x, n);
+  thread_local std::vector<float> e;
+  e.resize(n);
+  exp_shift(x, m, 1.0f, e.data(), n);
+  return (double)m + std::log(sum_f64(e.data(), n));
 }
 }  // namespace
 
@@ -100,9 +102,7 @@ Tensor cross_entropy(const Tensor& logits_in, const Tensor& targets_in, const Cr
         }
         float wi = (float)((wp ? wp[tp[i]] : 1.0) * inv_w) * go;
         float zi = (float)(2.0 * z * lse[i] / count) * go;
-        Eigen::Map<const Eigen::ArrayXf> xr(xp + i * C, C);
-        Eigen::Map<Eigen::ArrayXf> gr(row, C);
-        gr = (xr - lse[i]).exp() * (wi + zi);  // p * (w/W + 2 z lse / count)
+        exp_shift(xp + i * C, (float)lse[i], wi + zi, row, C);  // p * (w/W + 2 z lse / count)
         row[tp[i]] -= wi;
       }
       return std::vector<Tensor>{gx};

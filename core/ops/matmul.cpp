@@ -2,8 +2,6 @@
 
 #include <omp.h>
 
-#include <Eigen/Core>
-
 #include "core/autograd.h"
 #include "core/check.h"
 #include "core/ops/elementwise.h"
@@ -13,24 +11,6 @@
 namespace rynn {
 
 namespace {
-using RowMat = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-using ColMat = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor>;
-using CMapR = Eigen::Map<const RowMat, 0, Eigen::OuterStride<>>;
-using MapR = Eigen::Map<RowMat, 0, Eigen::OuterStride<>>;
-
-template <class MA, class MB>
-void gemm_maps(const MA& A, const MB& B, float alpha, float beta, MapR& C) {
-  if (beta == 0.0f) {
-    if (alpha == 1.0f)
-      C.noalias() = A * B;
-    else
-      C.noalias() = alpha * (A * B);
-  } else {
-    if (beta != 1.0f) C *= beta;
-    C.noalias() += alpha * (A * B);
-  }
-}
-
 // How a 2-D slice of a tensor is laid out: row-major with leading dim ld, or transposed (column-major).
 struct MatLayout {
   bool trans;  // true: element (i,j) at i + j*ld
@@ -72,31 +52,6 @@ void gemm_layout(const float* A, MatLayout la, const float* B, MatLayout lb, flo
   gemm(la.trans, lb.trans, M, N, K, 1.0f, A, la.ld, B, lb.ld, 0.0f, C, N);
 }
 }  // namespace
-
-void gemm(bool ta, bool tb, int64_t M, int64_t N, int64_t K, float alpha, const float* A, int64_t lda, const float* B,
-          int64_t ldb, float beta, float* C, int64_t ldc) {
-  MapR Cm(C, M, N, Eigen::OuterStride<>(ldc));
-  if (K == 0) {
-    if (beta == 0.0f)
-      Cm.setZero();
-    else
-      Cm *= beta;
-    return;
-  }
-  // A stored (K,M) row-major is A^T; read it as a column-major (M,K) map: no copy.
-  if (!ta && !tb) {
-    gemm_maps(CMapR(A, M, K, Eigen::OuterStride<>(lda)), CMapR(B, K, N, Eigen::OuterStride<>(ldb)), alpha, beta, Cm);
-  } else if (ta && !tb) {
-    gemm_maps(CMapR(A, K, M, Eigen::OuterStride<>(lda)).transpose(), CMapR(B, K, N, Eigen::OuterStride<>(ldb)), alpha,
-              beta, Cm);
-  } else if (!ta && tb) {
-    gemm_maps(CMapR(A, M, K, Eigen::OuterStride<>(lda)), CMapR(B, N, K, Eigen::OuterStride<>(ldb)).transpose(), alpha,
-              beta, Cm);
-  } else {
-    gemm_maps(CMapR(A, K, M, Eigen::OuterStride<>(lda)).transpose(),
-              CMapR(B, N, K, Eigen::OuterStride<>(ldb)).transpose(), alpha, beta, Cm);
-  }
-}
 
 Tensor matmul(const Tensor& a_in, const Tensor& b_in) {
   RYNN_CHECK(a_in.dim() >= 2 && b_in.dim() >= 2)

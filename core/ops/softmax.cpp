@@ -2,7 +2,6 @@
 // x is viewed as (outer, n, inner) around `dim`; every (outer, inner) pair is one softmax of length n.
 #include "core/ops/softmax.h"
 
-#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,6 +9,7 @@
 
 #include "core/autograd.h"
 #include "core/check.h"
+#include "core/ops/row_math.h"
 #include "core/ops/shape_ops.h"
 
 namespace rynn {
@@ -31,16 +31,14 @@ Split split_at(const Shape& s, int64_t d) {
 }
 
 // One softmax row of length n with element stride `st`: y = exp(x - max) / sum (log: x - max - log(sum)).
-// Contiguous rows (st == 1) use Eigen's vectorised exp.
+// Contiguous rows (st == 1) use the vectorised, address-independent row kernels (core/ops/row_math.h).
 void softmax_row(const float* x, float* y, int64_t n, int64_t st, bool log_out) {
   float m = -std::numeric_limits<float>::infinity();
   for (int64_t j = 0; j < n; ++j) m = std::max(m, x[j * st]);
   double s = 0;
   if (st == 1) {
-    Eigen::Map<const Eigen::ArrayXf> xm(x, n);
-    Eigen::Map<Eigen::ArrayXf> ym(y, n);
-    ym = (xm - m).exp();
-    s = ym.cast<double>().sum();
+    exp_shift(x, m, 1.0f, y, n);
+    s = sum_f64(y, n);
   } else {
     for (int64_t j = 0; j < n; ++j) {
       float e = std::exp(x[j * st] - m);

@@ -1,6 +1,7 @@
-// Kill a configs/tiny.yaml run with SIGKILL mid-way, resume it: the metrics after the checkpoint match those of
-// an uninterrupted run. Known gap (issue 7 note): two fresh processes already differ in the 7th significant
-// digit (even single-threaded), so values are compared to 1e-5 relative, not bit for bit. Also: bad configs fail before any work starts. Runs the real `rynn` (RYNN_BIN).
+// Kill a configs/tiny.yaml run with SIGKILL mid-way, resume it: every metrics.jsonl line equals, bit for bit,
+// the line of an uninterrupted run (the kernels are address-independent, core/ops/row_math.h, so buffers that sit
+// elsewhere after a restart give the same numbers). Also: bad configs fail before any work starts, and `rynn eval`
+// on something that is not a run is one clear error. Runs the real `rynn` (RYNN_BIN).
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -87,8 +88,7 @@ TEST(TrainCli, KilledRunResumesToTheSameNumbers) {
   ASSERT_EQ(got.size(), ref.size());
   for (size_t i = 0; i < ref.size(); ++i)
     for (const char* k : {"step", "loss", "loss_action", "loss_image", "loss_l1", "lr", "grad_norm"})
-      EXPECT_NEAR(got[i][k].get<double>(), ref[i][k].get<double>(), 1e-5 * std::max(1.0, std::fabs(ref[i][k].get<double>())))
-          << "line " << i << " key " << k;
+      EXPECT_EQ(got[i][k].get<double>(), ref[i][k].get<double>()) << "line " << i << " key " << k;
 }
 
 TEST(EvalCli, RunDirectoryWithoutCheckpointsIsOneClearError) {
