@@ -5,6 +5,7 @@
 
 #include "apps/command.h"
 #include "core/check.h"
+#include "train/distributed.h"
 #include "train/run_config.h"
 #include "train/trainer.h"
 
@@ -27,7 +28,7 @@ int run(const std::vector<std::string>& argv) {
   opt.quiet = a.has("--quiet");
   auto r = rynn::train::run_training(cfg, opt);
   nlohmann::json j{{"run_dir", r.run_dir}, {"steps", r.steps}, {"final_loss", r.final_loss}, {"seconds", r.seconds}};
-  std::printf("%s\n", j.dump().c_str());
+  if (rynn::train::Distributed::get().is_root()) std::printf("%s\n", j.dump().c_str());  // one line under mpirun
   return 0;
 }
 

@@ -213,7 +213,10 @@ TrainResult run_training(const RunConfig& cfg, const TrainOptions& opt) {
   result.run_dir = run_dir.string();
   double loss_value = 0;
   int64_t step = start;
-  double data_s = 0, compute_s = 0, io_s = 0;
+  // Where the loop's time goes: waiting for the sampler, the step itself (forward, backward, all-reduce,
+  // optimizer), metrics + progress bar, checkpoints. Everything but compute is the trainer's own overhead.
+  double data_s = 0, compute_s = 0, log_s = 0, io_s = 0;
+  const auto t_loop = std::chrono::steady_clock::now();
   for (; step < cfg.train.steps; ++step) {
     if (opt.stop_after > 0 && step - start >= opt.stop_after) break;
     auto t0 = std::chrono::steady_clock::now();
@@ -292,6 +295,7 @@ TrainResult run_training(const RunConfig& cfg, const TrainOptions& opt) {
       metrics << j.dump() << "\n";
       metrics.flush();
     }
+    log_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
     if (done % cfg.train.ckpt_every == 0 || done == cfg.train.steps) {
       auto t3 = std::chrono::steady_clock::now();
       if (dist.is_root()) {
@@ -308,11 +312,14 @@ TrainResult run_training(const RunConfig& cfg, const TrainOptions& opt) {
       io_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t3).count();
     }
     if (!opt.quiet && dist.is_root()) {
+      auto t4 = std::chrono::steady_clock::now();
       char st[96];
       std::snprintf(st, sizeof st, "loss %.4f lr %.2e", total, lr);
       bar.update(done, st);
+      log_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t4).count();
     }
   }
+  const double loop_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_loop).count();
   if (dist.is_root()) {
     metrics.close();
     write_loss_plot(run_dir);
@@ -320,9 +327,13 @@ TrainResult run_training(const RunConfig& cfg, const TrainOptions& opt) {
   result.steps = step;
   result.final_loss = loss_value;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  if (!opt.quiet && dist.is_root() && compute_s > 0)
-    std::fprintf(stderr, "train: %.1f%% of step time waiting for data, %.1f%% in checkpoints\n",
-                 100 * data_s / (data_s + compute_s + io_s), 100 * io_s / (data_s + compute_s + io_s));
+  if (!opt.quiet && dist.is_root() && loop_s > 0)
+    std::fprintf(stderr,
+                 "train: %lld steps in %.1f s, %.1f%% trainer overhead (data wait %.2f%%, logging %.2f%%, "
+                 "checkpoints %.2f%%, other %.2f%%)\n",
+                 (long long)(step - start), loop_s, 100 * (1 - compute_s / loop_s), 100 * data_s / loop_s,
+                 100 * log_s / loop_s, 100 * io_s / loop_s,
+                 100 * (loop_s - compute_s - data_s - log_s - io_s) / loop_s);
   return result;
 }
 

@@ -10,3 +10,8 @@ if(TARGET rynn)
   rynn_add_test(train_sweep_tests SOURCES sweep_test.cpp LIBS rynn_train nlohmann_json::nlohmann_json LABELS integration TIMEOUT 300)
   add_dependencies(train_sweep_tests rynn)
 endif()
+if(TARGET rynn)
+  # mpirun -np 2 on tiny equals one process with the same global batch (skipped without mpirun).
+  rynn_add_test(train_mpi_tests SOURCES mpi_test.cpp LIBS rynn_core nlohmann_json::nlohmann_json LABELS integration TIMEOUT 900)
+  add_dependencies(train_mpi_tests rynn)
+endif()
