@@ -2,7 +2,10 @@
 // Scripted experts. The Panda expert turns each goal of the task into a skill (pick-and-place, open drawer,
 // press button, push), each a list of Cartesian waypoints for the grip site computed from the privileged
 // sim state when the skill starts, and tracks them with proportional delta-EEF actions plus Gaussian noise.
-// A failed grasp or an unmet goal at the end is retried while steps remain.
+// Grasps follow how the object lies now (a tipped-over carton is taken across its narrow side at its lying
+// height), move off the plain grasp only when a finger pad would come down on a neighbour, and turn the object
+// during the carry when it would not fit the target as grasped. A failed grasp or an unmet goal at the end is
+// retried while steps remain.
 #include <cstdint>
 #include <memory>
 

@@ -7,6 +7,7 @@
 #include "sim/env.h"
 #include "sim/expert.h"
 #include "sim/goals.h"
+#include "sim/panda.h"
 
 namespace rynn::sim {
 
@@ -14,6 +15,7 @@ namespace {
 
 using Vec3 = std::array<double, 3>;
 constexpr double kSafeZ = kTableZ + 0.22;  // carry height of the grip site
+constexpr double kPadSlack = 0.004;        // m: finger pads coming down this far onto something still grasp
 
 struct Waypoint {
   Vec3 pos;
@@ -113,12 +115,146 @@ class PandaExpert : public Policy {
 
   double jit() { return rng_.uniform(-cfg_.point_noise, cfg_.point_noise); }
 
-  // Yaw for grasping object o: fingers across its narrow side (boxes), any for round things.
-  double grasp_yaw(const ObjectDef& o) {
-    if (o.shape != Shape::kBox) return 0.0;
-    double y = env_.body_yaw(o.name);
-    if (o.size[1] > o.size[0]) y += M_PI / 2;
-    return wrap_half(y);
+  // How object o lies now (upright, tipped over or leaning), from its world rotation: its vertical
+  // half-extent and the gripper yaw that closes the fingers across its narrowest horizontal side (any yaw
+  // for an upright round object), with its horizontal half-extents along the gripper's x and finger axes.
+  struct Lie {
+    double hh = 0, yaw = 0;
+    double ex = 0, ey = 0;  // m: half-extents along gripper x = (cos yaw, sin yaw) and fingers (sin yaw, -cos yaw)
+  };
+
+  // Column i (local axis i in the world frame) of body o's rotation.
+  Vec3 axis(const ObjectDef& o, int i) const {
+    const double* R = env_.data()->xmat + 9 * mj_name2id(env_.model(), mjOBJ_BODY, o.name.c_str());
+    return {R[i], R[3 + i], R[6 + i]};  // row-major
+  }
+
+  // Half-extent (m) of box or cylinder o, as it lies now, along the world direction (ux, uy, uz) (unit).
+  double lie_extent(const ObjectDef& o, double ux, double uy, double uz = 0) const {
+    if (o.shape == Shape::kCylinder) {
+      const Vec3 a = axis(o, 2);
+      const double c = std::abs(ux * a[0] + uy * a[1] + uz * a[2]);
+      return c * o.size[1] + std::sqrt(std::max(0.0, 1 - c * c)) * o.size[0];
+    }
+    if (o.shape != Shape::kBox) return uz != 0 ? half_height(o) : footprint_radius(o);
+    double e = 0;
+    for (int i = 0; i < 3; ++i) {
+      const Vec3 a = axis(o, i);
+      e += std::abs(ux * a[0] + uy * a[1] + uz * a[2]) * o.size[i];
+    }
+    return e;
+  }
+
+  Lie lie(const ObjectDef& o) const {
+    Lie l;
+    if (o.shape != Shape::kBox && o.shape != Shape::kCylinder) {
+      l.hh = half_height(o);
+      l.ex = l.ey = footprint_radius(o);
+      return l;
+    }
+    l.hh = lie_extent(o, 0, 0, 1);
+    // Candidate finger axes: horizontal directions of the local axes (boxes), or across the axis (cylinders).
+    double best = 1e9;
+    for (int i = 0; i < 3; ++i) {
+      if (o.shape == Shape::kCylinder && i != 2) continue;
+      const Vec3 a = axis(o, i);
+      double hx = a[0], hy = a[1];
+      const double n = std::hypot(hx, hy);
+      if (o.shape == Shape::kCylinder) {
+        if (n < 0.45) break;  // standing (within ~27 deg of upright): round in plan, any yaw does
+        std::swap(hx, hy);    // across the axis
+        hx = -hx;
+      } else if (n < 0.3) {
+        continue;  // (nearly) vertical axis
+      }
+      const double ux = hx / n, uy = hy / n, e = lie_extent(o, ux, uy);
+      if (e < best - 1e-9) {
+        best = e;
+        l.yaw = wrap_half(std::atan2(ux, -uy));  // fingers along (sin yaw, -cos yaw) = +-u
+      }
+    }
+    const double c = std::cos(l.yaw), s = std::sin(l.yaw);
+    l.ex = lie_extent(o, c, s);
+    l.ey = lie_extent(o, s, -c);
+    return l;
+  }
+
+  // Top of the highest obstacle under the world point (x, y) below height z0, other than body `skip` and
+  // the arm itself; kTableZ where there is only the table.
+  double obstacle_top(double x, double y, double z0, int skip) const {
+    const mjModel* m = env_.model();
+    const double pnt[3] = {x, y, z0}, down[3] = {0, 0, -1};
+    int geom = -1;
+    const double dist = mj_ray(m, env_.data(), pnt, down, nullptr, 1, skip, &geom);
+    if (dist < 0 || geom < 0) return kTableZ;
+    const int root = m->body_rootid[m->geom_bodyid[geom]];
+    if (root == mj_name2id(m, mjOBJ_BODY, "panda_link0")) return kTableZ;
+    return std::max(kTableZ, z0 - dist);
+  }
+
+  // How deep (m) the open finger pads would run into something other than object `body` when coming down
+  // from height z_top to a grasp with the grip site at (x, y, z) and yaw; up to kPadSlack counts as clear
+  // (the pads may graze a surface they stop on).
+  double pad_collision(int body, double x, double y, double z, double yaw, double z_top) const {
+    constexpr double kPadHalfX = 0.011, kPadIn = panda::kFingerOpen, kPadOut = panda::kFingerOpen + 0.016;
+    constexpr double kPadBelow = 0.022;  // pads reach this far below the grip site
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    double depth = 0;
+    for (double side : {-1.0, 1.0})
+      for (double u : {-kPadHalfX, 0.0, kPadHalfX})
+        for (double v : {kPadIn, 0.5 * (kPadIn + kPadOut), kPadOut}) {
+          // gripper x = (c, s), finger axis = (s, -c)
+          const double px = x + u * c + side * v * s, py = y + u * s - side * v * c;
+          depth = std::max(depth, obstacle_top(px, py, z_top, body) - (z - kPadBelow));
+        }
+    return depth;
+  }
+
+  // Where and at which yaw to grasp object o (lying as l, centre near (x, y), grip height z, approach
+  // from z_top): the plain grasp unless a finger pad would land on a neighbour (another object, the basket's
+  // wall); then the smallest shift along the object (or across, while the fingers still clear it) or turn
+  // of the fingers (where the object fits across that way too) that clears it.
+  // Returns the shift (dx, dy) of the grip site from (x, y) and updates l to the chosen yaw.
+  std::array<double, 2> choose_grasp(const ObjectDef& o, Lie& l, double x, double y, double z, double z_top) const {
+    const int body = mj_name2id(env_.model(), mjOBJ_BODY, o.name.c_str());
+    if (pad_collision(body, x, y, z, l.yaw, z_top) <= kPadSlack) return {0, 0};
+    struct Cand {
+      double cost, yaw, dx, dy;
+    };
+    Cand best{1e9, l.yaw, 0, 0};
+    for (int k = 0; k < 4; ++k) {
+      const double yaw = wrap_half(l.yaw + k * M_PI / 4);
+      const double c = std::cos(yaw), s = std::sin(yaw);
+      const double ex = lie_extent(o, c, s), ey = lie_extent(o, s, -c);
+      if (k > 0 && ey > panda::kFingerOpen - 0.01) continue;  // does not fit between the open fingers this way
+      // Shifts that keep both pads on the object (along it) and its sides clear of the pads (across).
+      const double max_u = std::max(0.0, ex - 0.011 - 0.006);
+      const double max_v = std::max(0.0, panda::kFingerOpen - ey - 0.006);
+      for (double u = -std::min(max_u, 0.03); u <= std::min(max_u, 0.03) + 1e-9; u += 0.005)
+        for (double v : {0.0, -max_v, max_v}) {
+          const double dx = u * c + v * s, dy = u * s - v * c;
+          const double depth = pad_collision(body, x + dx, y + dy, z, yaw, z_top);
+          const double cost =
+              (depth > kPadSlack ? 1.0 + depth : 0.0) + (k > 0 ? 0.02 : 0.0) + std::abs(u) + 2 * std::abs(v);
+          if (cost < best.cost) best = {cost, yaw, dx, dy};
+        }
+    }
+    l.yaw = best.yaw;
+    const double c = std::cos(l.yaw), s = std::sin(l.yaw);
+    l.ex = lie_extent(o, c, s);
+    l.ey = lie_extent(o, s, -c);
+    return {best.dx, best.dy};
+  }
+
+  // How far (m) an object with half-extents (ex, ey) along gripper yaw `yaw`, centred at offset (ox, oy)
+  // from ref's centre in ref's frame (yawed ryaw), reaches beyond ref's top (inner area for a basket);
+  // negative: inside with that margin.
+  static double overhang(const ObjectDef& ref, double ryaw, double ox, double oy, double yaw, double ex, double ey) {
+    const double phi = yaw - ryaw, c = std::abs(std::cos(phi)), s = std::abs(std::sin(phi));
+    const double along_x = c * ex + s * ey, along_y = s * ex + c * ey;
+    if (ref.shape == Shape::kCylinder || ref.shape == Shape::kButton)
+      return std::hypot(std::abs(ox) + along_x, std::abs(oy) + along_y) - ref.size[0];
+    return std::max(std::abs(ox) + along_x - ref.size[0], std::abs(oy) + along_y - ref.size[1]);
   }
 
   void plan(const Goal& g) {
@@ -146,11 +282,17 @@ class PandaExpert : public Policy {
 
   void plan_pick_place(const ObjectDef& o, const ObjectDef& ref, const Goal& g) {
     const Vec3 op = env_.body_pos(o.name);
-    const double hh = half_height(o);
+    const Lie lie0 = lie(o);  // a tipped-over box is grasped across its narrow side, at its lying height
+    const double hh = lie0.hh;
     const double bottom = op[2] - hh;
     const double gz = std::min(std::max(op[2], bottom + 0.025), op[2] + hh - 0.012);
-    const double yaw = grasp_yaw(o);
-    const double gx = op[0] + jit(), gy = op[1] + jit();
+    double gx = op[0] + jit(), gy = op[1] + jit();
+    const double pre_z = std::max(kSafeZ - 0.06, op[2] + hh + 0.08);
+    Lie l = lie0;
+    const auto shift = choose_grasp(o, l, gx, gy, gz, pre_z - 0.022);
+    gx += shift[0];
+    gy += shift[1];
+    const double yaw = l.yaw;
     // Place point: centre of ref's top (+ offset, rotated with ref), object's centre hh above it.
     Vec3 top;
     double ryaw = 0;
@@ -163,21 +305,35 @@ class PandaExpert : public Policy {
     }
     const double ox = std::cos(ryaw) * g.offset[0] - std::sin(ryaw) * g.offset[1];
     const double oy = std::sin(ryaw) * g.offset[0] + std::cos(ryaw) * g.offset[1];
+    // Turn the object while carrying it when it would not fit as grasped (a lying milk carton across the
+    // basket): its long side along one of ref's axes, by the smallest turn (the gripper is symmetric).
+    double place_yaw = yaw;
+    if (overhang(ref, ryaw, g.offset[0], g.offset[1], yaw, l.ex, l.ey) > -0.006) {
+      double best = overhang(ref, ryaw, g.offset[0], g.offset[1], yaw, l.ex, l.ey);
+      for (double target : {ryaw, ryaw + M_PI / 2}) {
+        const double cand = yaw + wrap_half(target - yaw);
+        const double h = overhang(ref, ryaw, g.offset[0], g.offset[1], cand, l.ex, l.ey);
+        if (h < best - 0.002) best = h, place_yaw = cand;
+      }
+    }
     const double release = ref.shape == Shape::kBasket ? 0.02 : 0.008;
     const double pz = top[2] + hh + release + (gz - op[2]);
-    const double px = top[0] + ox + jit(), py = top[1] + oy + jit();
+    // A grasp off the object's centre carries it off the grip site by the shift, turned with the gripper.
+    const double turn = place_yaw - yaw, cs = std::cos(turn), sn = std::sin(turn);
+    const double px = top[0] + ox + jit() + cs * shift[0] - sn * shift[1];
+    const double py = top[1] + oy + jit() + sn * shift[0] + cs * shift[1];
     const double carry = std::max(kSafeZ, top[2] + 0.1 + hh + (gz - op[2]));
-    wps_.push_back({{gx, gy, std::max(kSafeZ - 0.06, op[2] + hh + 0.08)}, yaw, -1, 0.012, 2, 60});
+    wps_.push_back({{gx, gy, pre_z}, yaw, -1, 0.012, 2, 60});
     wps_.push_back({{gx, gy, gz}, yaw, -1, 0.006, 2, 40, 0.6});
     wps_.push_back({{gx, gy, gz}, yaw, 1, 0.05, 8, 12});
     lift_obj_ = o.name;
     lift_z0_ = op[2];
     wps_.push_back({{gx, gy, carry}, yaw, 1, 0.015, 0, 50});
     wps_.back().check_lift = true;
-    wps_.push_back({{px, py, carry}, yaw, 1, 0.012, 2, 70});
-    wps_.push_back({{px, py, pz}, yaw, 1, 0.006, 2, 40, 0.5});
-    wps_.push_back({{px, py, pz}, yaw, -1, 0.05, 6, 10});
-    wps_.push_back({{px, py, carry}, yaw, -1, 0.02, 0, 30});
+    wps_.push_back({{px, py, carry}, place_yaw, 1, 0.012, 2, 70});
+    wps_.push_back({{px, py, pz}, place_yaw, 1, 0.006, 2, 40, 0.5});
+    wps_.push_back({{px, py, pz}, place_yaw, -1, 0.05, 6, 10});
+    wps_.push_back({{px, py, carry}, place_yaw, -1, 0.02, 0, 30});
   }
 
   void plan_drawer(const ObjectDef& cab, double open) {

@@ -39,6 +39,24 @@ TEST(SimExpert, SolvesOneTaskOfEachKind) {
   }
 }
 
+TEST(SimExpert, GraspsTippedOverCarton) {
+  // long/8 (ketchup and milk in the basket): in these initial states the milk carton starts tipped over (3),
+  // leaning (20) or leaning on the open fingers, falling when the arm rises (30). Grasping it by its
+  // upright yaw and height lands the fingers on it; the expert must grasp it as it lies and turn it to fit
+  // the basket.
+  for (int init : {3, 20, 30}) {
+    auto env = Env::make("long", 8, 0);
+    env->reset(init);
+    const int milk = mj_name2id(env->model(), mjOBJ_BODY, "milk");
+    ASSERT_GE(milk, 0);
+    const double up_z = env->data()->xmat[9 * milk + 8];  // world z of the carton's long axis
+    EXPECT_LT(up_z, 0.9) << "init " << init << ": the milk is expected to start tipped";
+    int steps = 0;
+    EXPECT_TRUE(solves("long", 8, init, &steps)) << "long/8 init " << init;
+    EXPECT_LE(steps, env->info().max_steps);
+  }
+}
+
 TEST(SimExpert, NotSolvedByDoingNothing) {
   // The success predicates are false in every initial state and stay false without the robot.
   for (const char* suite : {"spatial", "object", "goal", "long"})
