@@ -1,5 +1,7 @@
 #include "core/progress.h"
 
+#include <algorithm>
+
 #include <unistd.h>
 
 #include <cstdio>
@@ -53,8 +55,13 @@ void Progress::draw(bool final) {
   double frac = total_ > 0 ? (double)done_ / total_ : 1.0;
   std::string bar;
   if (tty_) {
-    int w = 24, fill = (int)(frac * w);
-    bar = "[" + std::string(fill, '#') + std::string(w - fill, '.') + "] ";
+    const int w = 24;
+    int fill = std::clamp((int)(frac * w), 0, w);  // done > total (a resumed count) must not underflow w - fill
+    bar.reserve(w + 3);
+    bar += '[';
+    bar.append((size_t)fill, '#');
+    bar.append((size_t)(w - fill), '.');
+    bar += "] ";
   }
   std::fprintf(stderr, "%s%s %s%lld/%lld (%.0f%%) %.2f/s elapsed %s ETA %s%s%s", tty_ ? "\r\033[K" : "",
                label_.c_str(), bar.c_str(), (long long)done_, (long long)total_, 100 * frac, rate,
