@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
@@ -190,6 +191,7 @@ VqTrainResult train_vq(const RunConfig& cfg, const std::vector<data::Episode>& e
   res.dir = dir;
   const int64_t N = (int64_t)train.ptr.size();
   for (int64_t step = start; step < vc.steps; ++step) {
+    auto ts = std::chrono::steady_clock::now();
     std::vector<int64_t> idx;
     for (int64_t i = 0; i < vc.batch; ++i) idx.push_back(data_rng.randint(N));
     Tensor x = tok::images_to_tensor(views(train, idx));
@@ -210,9 +212,13 @@ VqTrainResult train_vq(const RunConfig& cfg, const std::vector<data::Episode>& e
     }
     const int64_t done = step + 1;
     nlohmann::json line{{"step", done}, {"loss", loss.item()}, {"l1", rec_l1.item()}, {"codes_used_batch", out.q.codes_used},
-                        {"perplexity", out.q.perplexity}};
+                        {"perplexity", out.q.perplexity},
+                        {"step_ms", 1000 * std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count()}};
     if (done % vc.val_every == 0 || done == vc.steps) {
+      auto tv = std::chrono::steady_clock::now();
       auto [psnr, usage] = validate(*model, val, vc.codebook);
+      line["val_ms"] = 1000 * std::chrono::duration<double>(std::chrono::steady_clock::now() - tv).count();
+      line["elapsed_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       line["val_psnr"] = psnr;
       line["codebook_usage"] = usage;
       res.val_psnr = psnr;
@@ -256,7 +262,9 @@ VqTrainResult train_vq(const RunConfig& cfg, const std::vector<data::Episode>& e
   write_recon_png(*model, val, fs::path(dir) / "recon.png");
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::json summary{{"steps", res.steps},          {"val_psnr", res.val_psnr}, {"codebook_usage", res.codebook_usage},
-                         {"seconds_this_process", res.seconds}, {"train_frames", N}, {"val_frames", (int64_t)val.ptr.size()},
+                         {"seconds_this_process", res.seconds},
+                         {"cpu_seconds_this_process", (double)std::clock() / CLOCKS_PER_SEC},  // all threads; wall time is inflated on a loaded machine
+                         {"threads", num_threads()}, {"train_frames", N}, {"val_frames", (int64_t)val.ptr.size()},
                          {"image_size", cfg.data.image_size}, {"grid", vq_model_config(cfg).grid()}, {"codebook", vc.codebook}};
   write_file_atomic((fs::path(dir) / "vq_train.json").string(), summary.dump(2) + "\n");
   return res;
