@@ -109,13 +109,7 @@ int run(const std::vector<std::string>& argv) {
       const double c0 = cpu_s(CLOCK_PROCESS_CPUTIME_ID);
       rynn::data::Batch b = s.next();
       auto t1 = clock_type::now();
-      rynn::nn::ActionWorldModelBatch mb;
-      mb.ids = b.ids;
-      mb.labels = b.labels;
-      mb.loss_kind = b.loss_kind;
-      mb.mask = b.mask;
-      mb.actions = b.action_target;
-      for (int64_t k = 0; k < b.B; ++k) mb.prefix_len.push_back(b.is_vla[k] ? b.prefix_len[k] : 0);
+      rynn::nn::ActionWorldModelBatch mb = rynn::train::model_batch(b);
       optim.zero_grad();
       auto L = model.forward(mb, drop);
       L.total.backward();

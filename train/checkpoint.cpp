@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/check.h"
+#include "core/text_file.h"
 #include "core/safetensors.h"
 
 namespace rynn::train {
@@ -33,13 +34,6 @@ std::vector<fs::path> complete_checkpoints(const fs::path& dir) {
   return out;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  if (!in) throw_error(p.string(), ": cannot open");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 }  // namespace
 
 std::string save_checkpoint(const std::string& run_dir, const Checkpoint& c, int64_t keep_last) {
@@ -78,7 +72,7 @@ Checkpoint load_checkpoint(const std::string& path, bool with_optimizer) {
   }
   Checkpoint c;
   try {
-    c.trainer = nlohmann::json::parse(slurp(dir / "trainer.json"));
+    c.trainer = nlohmann::json::parse(read_text_file((dir / "trainer.json").string()));
   } catch (const nlohmann::json::exception& e) {
     throw_error((dir / "trainer.json").string(), ": not valid JSON (", e.what(), ")");
   }
@@ -90,7 +84,7 @@ Checkpoint load_checkpoint(const std::string& path, bool with_optimizer) {
     auto o = load_safetensors((dir / "optimizer.safetensors").string());
     c.optimizer.assign(o.begin(), o.end());
   }
-  c.config_yaml = slurp(dir / "config.yaml");
+  c.config_yaml = read_text_file((dir / "config.yaml").string());
   return c;
 }
 

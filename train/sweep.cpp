@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "core/check.h"
+#include "core/text_file.h"
 #include "core/safetensors.h"
 #include "train/checkpoint.h"
 #include "train/trainer.h"
@@ -22,13 +23,6 @@ namespace rynn::train {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 int line_of(const YAML::Node& n) { return n.Mark().line + 1; }
 
@@ -136,7 +130,7 @@ SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& cl
   if (!in) throw_error(path, ": cannot open sweep file");
   YAML::Node root;
   try {
-    root = YAML::Load(slurp(path));
+    root = YAML::Load(read_text_file(path));
   } catch (const YAML::Exception& e) {
     throw_error(path, ":", e.mark.line + 1, ": YAML syntax error: ", e.msg);
   }
@@ -289,7 +283,7 @@ RunState inspect_run(const SweepRun& run) {
   st.step = checkpoint_step(*ck);
   fs::path saved = fs::path(run.dir) / "config.yaml";
   try {
-    RunConfig old = parse_run_config(slurp(saved), saved.string());
+    RunConfig old = parse_run_config(read_text_file(saved.string()), saved.string());
     std::string d = first_difference(training_identity(old), training_identity(run.cfg));
     if (!d.empty()) st.mismatch = saved.string() + " is another config (" + d + "); remove the directory to rerun it";
   } catch (const Error& e) {
@@ -307,7 +301,7 @@ RunRecord read_record(const std::string& run_dir) {
   fs::path p = fs::path(run_dir) / "sweep.json";
   if (!fs::exists(p)) return r;
   try {
-    auto j = nlohmann::json::parse(slurp(p));
+    auto j = nlohmann::json::parse(read_text_file(p.string()));
     r.train = j.value("train", "");
     r.eval = j.value("eval", "");
     r.message = j.value("message", "");
@@ -465,7 +459,7 @@ SweepRow collect_row(const SweepSpec& spec, const SweepRun& run) {
   if (rec.train_s >= 0) row.metrics["train_s"] = rec.train_s;
   if (st.evaluated) {
     try {
-      auto j = nlohmann::json::parse(slurp(fs::path(run.dir) / "report.json"));
+      auto j = nlohmann::json::parse(read_text_file((fs::path(run.dir) / "report.json").string()));
       for (const char* k : {"success_rate", "psnr", "ssim", "lpips_proxy", "fvd_proxy", "hz"}) {
         if (!j.contains(k)) continue;
         const auto& v = j[k];

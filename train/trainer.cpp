@@ -9,6 +9,7 @@
 
 #include "core/autograd.h"
 #include "core/check.h"
+#include "core/text_file.h"
 #include "core/ops/elementwise.h"
 #include "core/optim.h"
 #include "core/progress.h"
@@ -54,13 +55,6 @@ nn::ActionWorldModelConfig model_config(const RunConfig& cfg, const tok::Vocab& 
 }
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 bool no_decay(const std::string& name, const Tensor& p) {
   return p.dim() < 2 || name.find("norm") != std::string::npos || name.find("embed_tokens") != std::string::npos ||
@@ -132,7 +126,7 @@ TrainResult run_training(const RunConfig& cfg, const TrainOptions& opt) {
   std::vector<data::Episode> eps = load_episodes(cfg.data);
   data::Split split;
   if (opt.resume && fs::exists(run_dir / "split.json")) {
-    split = data::split_from_json(nlohmann::json::parse(slurp(run_dir / "split.json")), (run_dir / "split.json").string());
+    split = data::split_from_json(nlohmann::json::parse(read_text_file((run_dir / "split.json").string())), (run_dir / "split.json").string());
   } else {
     split = data::split_episodes((int64_t)eps.size(), (uint64_t)cfg.data.split_seed, cfg.data.val_fraction);
   }
@@ -223,13 +217,7 @@ TrainResult run_training(const RunConfig& cfg, const TrainOptions& opt) {
     data::Batch b = sampler.next();
     auto t1 = std::chrono::steady_clock::now();
 
-    nn::ActionWorldModelBatch mb;
-    mb.ids = b.ids;
-    mb.labels = b.labels;
-    mb.loss_kind = b.loss_kind;
-    mb.mask = b.mask;
-    mb.actions = b.action_target;
-    for (int64_t i = 0; i < b.B; ++i) mb.prefix_len.push_back(b.is_vla[i] ? b.prefix_len[i] : 0);
+    nn::ActionWorldModelBatch mb = model_batch(b);
     optim.zero_grad();
     nn::ActionWorldModelLosses L = model.forward(mb, drop_rng);
     // Each cross-entropy is a class-weighted mean sum(w nll) / sum(w); with the global weight sums every rank's
@@ -341,6 +329,17 @@ TrainResult run_training(const RunConfig& cfg, const TrainOptions& opt) {
 
 namespace rynn::train {
 
+nn::ActionWorldModelBatch model_batch(const data::Batch& b) {
+  nn::ActionWorldModelBatch mb;
+  mb.ids = b.ids;
+  mb.labels = b.labels;
+  mb.loss_kind = b.loss_kind;
+  mb.mask = b.mask;
+  mb.actions = b.action_target;
+  for (int64_t i = 0; i < b.B; ++i) mb.prefix_len.push_back(b.is_vla[i] ? b.prefix_len[i] : 0);
+  return mb;
+}
+
 std::string vq_dir(const RunConfig& cfg) {
   if (!cfg.vq.dir.empty()) return cfg.vq.dir;
   fs::path d = fs::path(cfg.data.path);
@@ -383,7 +382,7 @@ LoadedRun load_run(const std::string& run_dir) {
   r.model->load_state_dict(c.weights, true, *ck);
   r.model->eval();
   if (fs::exists(fs::path(run_dir) / "split.json")) {
-    auto s = data::split_from_json(nlohmann::json::parse(slurp(fs::path(run_dir) / "split.json")),
+    auto s = data::split_from_json(nlohmann::json::parse(read_text_file((fs::path(run_dir) / "split.json").string())),
                                    (fs::path(run_dir) / "split.json").string());
     r.train_episodes = s.train;
     r.val_episodes = s.val;

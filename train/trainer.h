@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "data/episode.h"
+#include "data/sampler.h"
 #include "nn/action_world_model.h"
 #include "train/run_config.h"
 #include "train/tokenizer_set.h"
@@ -47,5 +48,7 @@ nn::ActionWorldModelConfig model_config(const RunConfig& cfg, const tok::Vocab& 
 // The image tokenizer of a config: loads vq.dir, training it first when it is missing.
 std::shared_ptr<const tok::ImageTokenizer> image_tokenizer_for(const RunConfig& cfg, const std::vector<data::Episode>* eps);
 std::string vq_dir(const RunConfig& cfg);
+// The sampler's batch as the model takes it (world-model samples have no action prefix: prefix_len 0).
+nn::ActionWorldModelBatch model_batch(const data::Batch& b);
 
 }  // namespace rynn::train
