@@ -22,6 +22,9 @@ if(RYNN_NATIVE)
   add_compile_options(-march=native)
 endif()
 if(RYNN_SANITIZE)
+  # -O1: the sanitizer build exists to find memory and UB errors, and compiles about a quarter faster than -O3
+  # (CI builds it after the release build, within its 30-minute budget).
+  set(CMAKE_CXX_FLAGS_RELEASE "-O1 -DNDEBUG")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()

@@ -141,12 +141,14 @@ int run(const std::vector<std::string>& argv) {
 
 RYNN_COMMAND("eval", "evaluate a trained run: success rate, world-model metrics, Hz -> report.{json,md}",
              "usage: rynn eval RUN_DIR [--suite S] [--tasks 0,3] [--trials N] [--head continuous|discrete]\n"
-             "                 [--wm-only | --policy-only] [--blind] [--replan n] [--videos N] [--out DIR]\n"
+             "                 [--wm-only | --policy-only] [--blind] [--replan n] [--videos N] [--threads 2] [--out DIR]\n"
              "Closed loop (LIBERO protocol): per task N trials from the fixed initial states, 10 wait steps, then\n"
              "the policy until success or the step limit; chunks execute open-loop (or re-plan every n steps).\n"
              "World model: held-out episodes rolled out autoregressively with the true actions, compared with the\n"
              "truth and with the VQ reconstruction (PSNR, SSIM, lpips_proxy, fvd_proxy: proxies use a fixed filter\n"
              "bank, not published LPIPS/FVD). --blind blanks the instruction (the instruction-blind ablation).\n"
+             "--videos N: rollout videos per task (world-model videos follow eval.videos); --threads: episodes in\n"
+             "parallel (default 2).\n"
              "Writes report.json, report.md, plots/ and videos/ into RUN_DIR (or --out).",
              run);
 

@@ -113,12 +113,11 @@ RYNN_COMMAND(
         int tries = 0, ok = 0;
         const int budget = dry ? inits : static_cast<int>(2 * demos + 10);
         for (int k = 0; k < budget && (dry || ok < demos); ++k) {
-          auto expert = sim::make_expert(*env, seed * 1000003ULL + static_cast<uint64_t>(id) * 1009ULL + k);
+          auto expert = sim::make_expert(*env, sim::demo_expert_seed(seed, id, k));
           sim::RolloutOptions opt;
           opt.record = !dry;
           opt.demo_init = !dry;
-          // Demos: fresh initial states; distinct seeds give distinct (but reproducible) ones.
-          const int init = dry ? k : static_cast<int>(seed % 1000) * 1000 + k;
+          const int init = dry ? k : sim::demo_init_index(seed, k);
           auto rec = sim::run_episode(*env, *expert, init, opt);
           ++tries;
           if (rec.success) {

@@ -24,6 +24,15 @@ struct RolloutOptions {
   bool demo_init = false;    // start from Env::reset_demo(init_index) instead of evaluation state init_index
 };
 
+// The k-th demonstration start for a seed: an index for Env::reset_demo (fresh layouts, never one of the 50
+// evaluation states). The same seed gives the same starts; seeds below 1000 give disjoint ones. Shared by
+// `rynn sim gen` and the demos `rynn train` makes on first use, so both write the same episodes.
+inline int demo_init_index(uint64_t seed, int k) { return static_cast<int>(seed % 1000) * 1000 + k; }
+// The expert's seed for attempt k of task id.
+inline uint64_t demo_expert_seed(uint64_t seed, int64_t id, int k) {
+  return seed * 1000003ULL + static_cast<uint64_t>(id) * 1009ULL + static_cast<uint64_t>(k);
+}
+
 // Resets env to init_index and runs policy until success, divergence or max_steps (+ wait_steps).
 EpisodeRecord run_episode(Env& env, Policy& policy, int init_index, const RolloutOptions& opt = {});
 

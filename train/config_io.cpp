@@ -198,7 +198,7 @@ class Reader : public ConfigVisitor {
     return it == tree_.origin.end() ? "config" : it->second;
   }
   void check_range(const char* key, double x, Range r) {
-    bool ok = (r.lo_open ? x > r.lo : x >= r.lo) && x <= r.hi;
+    bool ok = (r.lo_open ? x > r.lo : x >= r.lo) && (r.hi_open ? x < r.hi : x <= r.hi);
     if (!ok) {
       std::ostringstream os;
       os << where(key) << ": " << join(prefix_, key) << ": " << x << " is out of range ";
@@ -206,7 +206,7 @@ class Reader : public ConfigVisitor {
       if (r.hi >= 1e300)
         os << "inf)";
       else
-        os << r.hi << "]";
+        os << r.hi << (r.hi_open ? ")" : "]");
       throw Error(os.str());
     }
   }

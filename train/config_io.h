@@ -19,11 +19,13 @@ namespace rynn::train {
 struct Range {
   double lo = -1e300, hi = 1e300;
   bool lo_open = false;  // lo excluded
+  bool hi_open = false;  // hi excluded
 };
 inline Range positive() { return {0.0, 1e300, true}; }
 inline Range non_negative() { return {0.0, 1e300, false}; }
 inline Range unit_interval() { return {0.0, 1.0, false}; }
 inline Range at_least(double lo) { return {lo, 1e300, false}; }
+inline Range fraction_below_one() { return {0.0, 1.0, false, true}; }  // [0, 1)
 
 class ConfigVisitor {
  public:

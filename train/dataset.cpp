@@ -52,7 +52,7 @@ std::vector<DemoGenTaskResult> generate_demos(const std::string& out_dir, const 
   for (auto id : ids)
     if (id < 0 || id >= (int64_t)all.size())
       throw_error("suite ", opt.suite, ": no task ", id, " (tasks are 0..", all.size() - 1, ")");
-  fs::create_directories(out_dir);
+  if (opt.format == "libero") fs::create_directories(out_dir);  // write_lerobot makes its own (and refuses an existing one)
   std::vector<DemoGenTaskResult> results;
   std::vector<data::Episode> lerobot_eps;
   Progress bar("demos " + opt.suite, (int64_t)ids.size() * opt.demos);
@@ -64,10 +64,14 @@ std::vector<DemoGenTaskResult> generate_demos(const std::string& out_dir, const 
     res.name = env->info().name;
     res.instruction = env->info().instruction;
     std::vector<data::Episode> eps;
-    for (int init = 0; (int64_t)eps.size() < opt.demos && init < sim::kNumInitStates; ++init) {
-      auto expert = sim::make_panda_expert(*env, opt.seed * 1000003ULL + (uint64_t)id * 101 + (uint64_t)init);
-      if (env->info().action_dim != 7) expert = sim::make_so100_expert(*env, opt.seed * 1000003ULL + id * 101 + init);
-      sim::EpisodeRecord r = sim::run_episode(*env, *expert, init);
+    // Fresh demo layouts (Env::reset_demo), never the 50 evaluation states `rynn eval` tests on; the same
+    // starts and expert seeds as `rynn sim gen --seed`.
+    const int budget = static_cast<int>(2 * opt.demos + 10);
+    for (int k = 0; (int64_t)eps.size() < opt.demos && k < budget; ++k) {
+      auto expert = sim::make_expert(*env, sim::demo_expert_seed(opt.seed, id, k));
+      sim::RolloutOptions ro;
+      ro.demo_init = true;
+      sim::EpisodeRecord r = sim::run_episode(*env, *expert, sim::demo_init_index(opt.seed, k), ro);
       ++res.attempts;
       if (!r.success) continue;
       ++res.successes;

@@ -8,11 +8,11 @@ void DataConfig::visit(ConfigVisitor& v) {
   v.field("path", path, "LIBERO .hdf5 file or directory, or LeRobot dataset directory");
   v.choice("format", format, {"auto", "libero", "lerobot"}, "dataset format");
   v.field("generate_suite", generate_suite, "sim suite to generate demos from when path holds no data");
-  v.field("tasks", tasks, "task ids to generate/keep (empty: all)");
+  v.field("tasks", tasks, "task ids to generate when making demos (empty: all); also eval's default tasks");
   v.field("demos", demos, "demos per task when generating", at_least(1));
   v.field("render_res", render_res, "sim render resolution when generating", at_least(16));
   v.field("image_size", image_size, "frames are resized to this square size", at_least(8));
-  v.field("val_fraction", val_fraction, "fraction of episodes held out", unit_interval());
+  v.field("val_fraction", val_fraction, "fraction of episodes held out (below 1: some must train)", fraction_below_one());
   v.field("split_seed", split_seed, "seed of the train/validation split");
   v.field("no_op_filter", no_op_filter, "drop no-op steps (OpenVLA rule)");
 }

@@ -14,7 +14,7 @@ struct DataConfig {
   std::string format = "auto";              // auto | libero | lerobot
   // When `path` holds no data and generate_suite is set, demos are made with the sim on first use.
   std::string generate_suite = "";
-  std::vector<int64_t> tasks;  // task ids to generate / to keep (empty: all)
+  std::vector<int64_t> tasks;  // task ids to generate (empty: all); eval's default tasks. A given dataset is read whole.
   int64_t demos = 10;          // demos per task when generating
   int64_t render_res = 128;    // sim render size when generating
   int64_t image_size = 64;     // frames are resized to image_size x image_size for the tokenizer and model
@@ -25,12 +25,12 @@ struct DataConfig {
 };
 
 struct VqConfig {
-  std::string dir = "";  // tokenizer directory; empty: <data.path>/../tokenizer_<image_size>
+  std::string dir = "";  // tokenizer directory; empty: <parent of data.path>/tokenizer_<basename of data.path>_<image_size>
   int64_t grid = 8;      // codes per side (image_size / grid = downsampling)
   int64_t codebook = 512;
   int64_t code_dim = 64;
   int64_t channels = 64;                          // base width
-  std::vector<int64_t> channel_mult = {1, 2, 2};  // one entry per resolution; log2(image/grid) + 1 entries
+  std::vector<int64_t> channel_mult = {1, 2, 2, 2};  // one entry per resolution: log2(image_size / grid) + 1 (4 for 64 px, grid 8)
   int64_t res_blocks = 1;
   bool attention = false;  // attention block at the lowest resolution
   double beta = 0.25;

@@ -203,7 +203,9 @@ SweepSpec load_sweep(const std::string& path, const std::vector<std::string>& cl
       if (!it->second.IsSequence()) throw_error(where, ": expected a list of values, e.g. [a, b]");
       if (it->second.size() == 0) throw_error(where, ": empty list of values");
       std::vector<std::string> vals;
-      for (const auto& v : it->second) vals.push_back(value_text(v, where));
+      // A named copy: it->second lives in a proxy that dies before a range-for's body runs.
+      const YAML::Node list = it->second;
+      for (const auto& v : list) vals.push_back(value_text(v, where));
       axes.push_back({k, vals});
       s.keys.push_back(k);
     }

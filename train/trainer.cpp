@@ -143,7 +143,7 @@ TrainResult run_training(const RunConfig& cfg, const TrainOptions& opt) {
     Progress bar("encode frames", (int64_t)train_eps.size());
     for (size_t i = 0; i < train_eps.size(); ++i) {
       tokenized.push_back(tok.encode(train_eps[i], cfg.sequence.wrist));
-      if (!opt.quiet) bar.update((int64_t)i + 1);
+      if (!opt.quiet && dist.is_root()) bar.update((int64_t)i + 1);
     }
   }
   const int action_dim = train_eps[0].action_dim;
@@ -181,14 +181,6 @@ TrainResult run_training(const RunConfig& cfg, const TrainOptions& opt) {
     model.load_state_dict(c.weights, true, cfg.train.init_from);
   }
 
-  const std::string config_yaml = to_yaml(cfg);
-  if (dist.is_root()) {
-    fs::create_directories(run_dir);
-    write_file_atomic((run_dir / "config.yaml").string(), config_yaml);
-    write_file_atomic((run_dir / "split.json").string(), data::split_to_json(split).dump(2) + "\n");
-    if (!opt.resume) tok.save((run_dir / "tokenizer").string());
-    truncate_metrics(run_dir / "metrics.jsonl", start);
-  }
 
   data::SamplerConfig sc;
   sc.wm_ratio = cfg.train.wm_ratio;
@@ -199,6 +191,17 @@ TrainResult run_training(const RunConfig& cfg, const TrainOptions& opt) {
   sc.world = dist.world();
   sc.wm_prompt = tok.wm_prompt;
   data::Sampler sampler(tokenized, *tok.builder, tok.vocab->special(tok::Special::kPad), sc, {start});
+
+  // The run directory is written only once everything above has accepted the config (a rejected config, e.g.
+  // a batch that does not split over the ranks, leaves an existing run as it was).
+  const std::string config_yaml = to_yaml(cfg);
+  if (dist.is_root()) {
+    fs::create_directories(run_dir);
+    write_file_atomic((run_dir / "config.yaml").string(), config_yaml);
+    write_file_atomic((run_dir / "split.json").string(), data::split_to_json(split).dump(2) + "\n");
+    if (!opt.resume) tok.save((run_dir / "tokenizer").string());
+    truncate_metrics(run_dir / "metrics.jsonl", start);
+  }
 
   std::ofstream metrics;
   if (dist.is_root()) metrics.open(run_dir / "metrics.jsonl", std::ios::app);

@@ -6,6 +6,7 @@
 
 #include "core/check.h"
 #include "train/config_io.h"
+#include "train/run_config.h"
 
 using namespace rynn;
 using namespace rynn::train;
@@ -122,4 +123,24 @@ TEST(ConfigIO, WrittenConfigReadsBackToTheSameValues) {
   EXPECT_FLOAT_EQ(p.model.eps, 3e-6f);
   std::string doc = describe_config([&](ConfigVisitor& v) { o.visit(v); });
   EXPECT_NE(doc.find("train.lr (number"), std::string::npos);
+}
+
+// The run config's struct defaults are a valid config on their own (a config with only a name runs), and the
+// ranges reject values that would only fail later (all episodes held out).
+TEST(RunConfigDefaults, ANameAloneIsValidAndAllEpisodesHeldOutIsRejected) {
+  namespace fs = std::filesystem;
+  fs::path d = fs::temp_directory_path() / ("rynn_cfg_defaults_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  std::ofstream(d / "only_name.yaml") << "name: only_name\n";
+  rynn::train::RunConfig c = rynn::train::load_run_config((d / "only_name.yaml").string());
+  EXPECT_EQ(c.name, "only_name");
+  EXPECT_EQ(c.vq.channel_mult.size(), 4u);  // 64 px -> 8 codes: three downsamplings
+  try {
+    rynn::train::load_run_config((d / "only_name.yaml").string(), {"data.val_fraction=1"});
+    FAIL() << "data.val_fraction=1 accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("data.val_fraction: 1 is out of range [0, 1)"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(rynn::train::load_run_config((d / "only_name.yaml").string(), {"data.val_fraction=0.99"}));
+  fs::remove_all(d);
 }

@@ -150,5 +150,15 @@ TEST(TrainMpi, TwoRanksEqualOneProcessWithTheSameGlobalBatch) {
     EXPECT_LE(rel, kWeightTol) << name << ": ||difference|| / ||w|| = " << rel << ", max |difference| " << maxd;
   }
   std::printf("worst weight difference (||d|| / ||w|| per tensor): %.3g over %zu tensors\n", worst_w, wa.size());
+
+  // A batch that does not split over the ranks is one clear error, and the run it was pointed at keeps its
+  // files (the trainer checks everything before it writes config.yaml).
+  const std::string saved = slurp(two / "config.yaml");
+  ASSERT_FALSE(saved.empty());
+  const int rc = sh(mpirun + " " + bin() + " train " + cfg + common + " train.batch=3 name=mpi --resume", work() / "odd.log");
+  EXPECT_NE(rc, 0);
+  EXPECT_NE(slurp(work() / "odd.log").find("train.batch 3 must be divisible by the number of MPI ranks 2"), std::string::npos)
+      << slurp(work() / "odd.log");
+  EXPECT_EQ(slurp(two / "config.yaml"), saved);
   if (!::testing::Test::HasFailure()) fs::remove_all(work());  // kept for inspection otherwise
 }

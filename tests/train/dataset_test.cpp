@@ -1,0 +1,75 @@
+// Demos made on first use (train/dataset.cpp) must not start from the 50 evaluation initial states that
+// `rynn eval` tests on, and must be the episodes `rynn sim gen` writes for the same seed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <unistd.h>
+
+#include "data/libero.h"
+#include "sim/env.h"
+#include "sim/rollout.h"
+#include "train/dataset.h"
+
+namespace fs = std::filesystem;
+using namespace rynn;
+
+namespace {
+double max_abs_diff(const std::vector<double>& a, const double* b, size_t n) {
+  double m = 0;
+  for (size_t i = 0; i < n; ++i) m = std::max(m, std::abs(a[i] - b[i]));
+  return m;
+}
+}  // namespace
+
+TEST(GeneratedDemos, NeverStartFromAnEvaluationState) {
+  const fs::path dir = fs::temp_directory_path() / ("rynn_dataset_test_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  train::DemoGenOptions opt;
+  opt.suite = "spatial";
+  opt.tasks = {0};
+  opt.demos = 3;
+  opt.res = 16;
+  opt.quiet = true;
+  auto res = train::generate_demos(dir.string(), opt);
+  ASSERT_EQ(res.size(), 1u);
+  auto eps = data::read_libero(res[0].file);
+  ASSERT_EQ(eps.size(), 3u);
+
+  auto env = sim::Env::make("spatial", 0, 0);
+  const size_t n = static_cast<size_t>(env->sim_state_dim());
+  for (size_t e = 0; e < eps.size(); ++e) {
+    ASSERT_EQ(static_cast<size_t>(eps[e].sim_state_dim), n);
+    // Each start is one of the demo layouts, in order of the attempts that succeeded ...
+    bool is_demo_start = false;
+    for (int k = 0; k < 2 * 3 + 10 && !is_demo_start; ++k) {
+      env->reset_demo(sim::demo_init_index(opt.seed, k));
+      is_demo_start = max_abs_diff(env->sim_state(), eps[e].sim_states.data(), n) < 1e-9;
+    }
+    EXPECT_TRUE(is_demo_start) << "episode " << e;
+    // ... and none is an evaluation state (the objects' layout differs by far more than rounding).
+    for (int i = 0; i < sim::kNumInitStates; ++i)
+      EXPECT_GT(max_abs_diff(env->init_state(i), eps[e].sim_states.data(), n), 1e-3) << "episode " << e << " = evaluation state " << i;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(GeneratedDemos, LeRobotFormatOnFirstUse) {
+  const fs::path dir = fs::temp_directory_path() / ("rynn_dataset_lerobot_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  train::DataConfig cfg;
+  cfg.path = (dir / "spatial_lerobot").string();
+  cfg.format = "lerobot";
+  cfg.generate_suite = "spatial";
+  cfg.tasks = {0};
+  cfg.demos = 1;
+  cfg.render_res = 16;
+  cfg.image_size = 16;
+  train::ensure_dataset(cfg, "test");
+  EXPECT_TRUE(fs::exists(fs::path(cfg.path) / "meta" / "info.json"));
+  EXPECT_FALSE(fs::exists(cfg.path + ".partial"));
+  auto eps = train::load_episodes(cfg);
+  ASSERT_EQ(eps.size(), 1u);
+  EXPECT_GT(eps[0].length, 10);
+  fs::remove_all(dir);
+}
