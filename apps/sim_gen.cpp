@@ -111,7 +111,7 @@ RYNN_COMMAND(
         const auto& info = env->info();
         std::vector<data::Episode> eps;
         int tries = 0, ok = 0;
-        const int budget = dry ? inits : static_cast<int>(2 * demos + 10);
+        const int budget = dry ? inits : sim::demo_attempt_budget(demos);
         for (int k = 0; k < budget && (dry || ok < demos); ++k) {
           auto expert = sim::make_expert(*env, sim::demo_expert_seed(seed, id, k));
           sim::RolloutOptions opt;

@@ -9,7 +9,6 @@
 #include "data/libero.h"
 #include "data/preprocess.h"
 #include "sim/env.h"
-#include "sim/expert.h"
 #include "sim/rollout.h"
 
 namespace rynn::train {
@@ -66,7 +65,7 @@ std::vector<DemoGenTaskResult> generate_demos(const std::string& out_dir, const 
     std::vector<data::Episode> eps;
     // Fresh demo layouts (Env::reset_demo), never the 50 evaluation states `rynn eval` tests on; the same
     // starts and expert seeds as `rynn sim gen --seed`.
-    const int budget = static_cast<int>(2 * opt.demos + 10);
+    const int budget = sim::demo_attempt_budget(opt.demos);
     for (int k = 0; (int64_t)eps.size() < opt.demos && k < budget; ++k) {
       auto expert = sim::make_expert(*env, sim::demo_expert_seed(opt.seed, id, k));
       sim::RolloutOptions ro;

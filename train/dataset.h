@@ -24,7 +24,8 @@ struct DemoGenTaskResult {
   int64_t attempts = 0, successes = 0, frames = 0;
 };
 // Runs the suite's scripted expert from fresh demo layouts (sim::demo_init_index; never the 50 evaluation
-// states) until `demos` successful episodes per task (at most 2 * demos + 10 attempts), and writes one LIBERO file per task (<task_name>_demo.hdf5) or one LeRobot dataset.
+// states) until `demos` successful episodes per task (at most sim::demo_attempt_budget attempts), and writes one
+// LIBERO file per task (<task_name>_demo.hdf5) or one LeRobot dataset.
 std::vector<DemoGenTaskResult> generate_demos(const std::string& out_dir, const DemoGenOptions& opt);
 
 // True when `path` holds a dataset (a LIBERO file, a directory of them, or a LeRobot dataset).

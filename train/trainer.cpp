@@ -181,7 +181,6 @@ TrainResult run_training(const RunConfig& cfg, const TrainOptions& opt) {
     model.load_state_dict(c.weights, true, cfg.train.init_from);
   }
 
-
   data::SamplerConfig sc;
   sc.wm_ratio = cfg.train.wm_ratio;
   sc.batch = cfg.train.batch;

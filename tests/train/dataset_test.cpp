@@ -42,7 +42,7 @@ TEST(GeneratedDemos, NeverStartFromAnEvaluationState) {
     ASSERT_EQ(static_cast<size_t>(eps[e].sim_state_dim), n);
     // Each start is one of the demo layouts, in order of the attempts that succeeded ...
     bool is_demo_start = false;
-    for (int k = 0; k < 2 * 3 + 10 && !is_demo_start; ++k) {
+    for (int k = 0; k < sim::demo_attempt_budget(opt.demos) && !is_demo_start; ++k) {
       env->reset_demo(sim::demo_init_index(opt.seed, k));
       is_demo_start = max_abs_diff(env->sim_state(), eps[e].sim_states.data(), n) < 1e-9;
     }
