@@ -12,6 +12,7 @@
 #include "eval/report.h"
 #include "eval/rollout_eval.h"
 #include "eval/wm_eval.h"
+#include "train/open_loop.h"
 #include "train/dataset.h"
 #include "train/model_policy.h"
 #include "train/trainer.h"
@@ -57,7 +58,7 @@ class Predictor : public rynn::eval::FramePredictor, public rynn::eval::FrameRef
 
 int run(const std::vector<std::string>& argv) {
   using namespace rynn;
-  app::Args a("eval", argv, {"--suite", "--tasks", "--trials", "--head", "--out", "--videos", "--replan", "--threads"},
+  app::Args a("eval", argv, {"--suite", "--tasks", "--trials", "--head", "--out", "--videos", "--replan", "--threads", "--open-loop"},
               {"--wm-only", "--policy-only", "--blind"});
   if (a.positional().size() != 1) throw_error("rynn eval: expected one RUN_DIR (see rynn eval --help)");
   train::LoadedRun run = train::load_run(a.positional()[0]);
@@ -72,6 +73,30 @@ int run(const std::vector<std::string>& argv) {
               {"wrist", cfg.sequence.wrist}, {"state", cfg.sequence.state}, {"history", cfg.sequence.history},
               {"action_mask", cfg.sequence.action_mask}, {"blind", a.has("--blind")}};
   nlohmann::json summary;
+  std::vector<data::Episode> eps;
+  auto episodes = [&]() -> const std::vector<data::Episode>& {
+    if (eps.empty()) eps = train::load_episodes(cfg.data);
+    return eps;
+  };
+  if (a.get_int("--open-loop", 4) < 0) throw_error("rynn eval: --open-loop must be >= 0 (0: skip), got ", a.get("--open-loop", ""));
+  if (!a.has("--wm-only") && a.get_int("--open-loop", 4) > 0) {
+    // Open-loop action error on held-out and on training episodes (the same number of each).
+    const int64_t n = a.get_int("--open-loop", 4);
+    auto first_n = [n](const std::vector<int64_t>& v) {
+      return std::vector<int64_t>(v.begin(), v.begin() + std::min<int64_t>(n, (int64_t)v.size()));
+    };
+    set_num_threads(0);
+    nlohmann::json ol;
+    for (auto [name, ids] : {std::pair{"val", first_n(run.val_episodes)}, std::pair{"train", first_n(run.train_episodes)}}) {
+      if (ids.empty()) continue;
+      ol[name] = train::open_loop_json(train::open_loop_actions(run, episodes(), ids, 5, {head, 0, a.has("--blind")}));
+      ol[name]["episodes"] = ids;
+    }
+    if (!ol.empty()) {
+      rep.meta["open_loop"] = ol;
+      summary["open_loop_l1"] = ol.contains("val") ? ol["val"]["l1"] : ol["train"]["l1"];
+    }
+  }
   if (!a.has("--wm-only")) {
     std::string suite = a.get("--suite", cfg.eval.suite.empty() ? cfg.data.generate_suite : cfg.eval.suite);
     if (suite.empty()) throw_error("rynn eval: no suite (pass --suite or set eval.suite)");
@@ -95,7 +120,7 @@ int run(const std::vector<std::string>& argv) {
     rep.suites.push_back(eval::evaluate_suite(suite, ids, factory, ro));
   }
   if (!a.has("--policy-only") && cfg.eval.wm_episodes > 0) {
-    auto eps = train::load_episodes(cfg.data);
+    const auto& eps = episodes();
     std::vector<eval::WmEpisode> wm;
     for (auto i : run.val_episodes.empty() ? std::vector<int64_t>{(int64_t)eps.size() - 1} : run.val_episodes) {
       const auto& e = eps.at(i);
@@ -141,14 +166,17 @@ int run(const std::vector<std::string>& argv) {
 
 RYNN_COMMAND("eval", "evaluate a trained run: success rate, world-model metrics, Hz -> report.{json,md}",
              "usage: rynn eval RUN_DIR [--suite S] [--tasks 0,3] [--trials N] [--head continuous|discrete]\n"
-             "                 [--wm-only | --policy-only] [--blind] [--replan n] [--videos N] [--threads 2] [--out DIR]\n"
+             "                 [--wm-only | --policy-only] [--blind] [--replan n] [--videos N] [--threads 2] [--open-loop 4]\n"
+             "                 [--out DIR]\n"
              "Closed loop (LIBERO protocol): per task N trials from the fixed initial states, 10 wait steps, then\n"
              "the policy until success or the step limit; chunks execute open-loop (or re-plan every n steps).\n"
              "World model: held-out episodes rolled out autoregressively with the true actions, compared with the\n"
              "truth and with the VQ reconstruction (PSNR, SSIM, lpips_proxy, fvd_proxy: proxies use a fixed filter\n"
              "bank, not published LPIPS/FVD). --blind blanks the instruction (the instruction-blind ablation).\n"
              "--videos N: rollout videos per task (world-model videos follow eval.videos); --threads: episodes in\n"
-             "parallel (default 2).\n"
+             "parallel (default 2). --open-loop N: action error of the predicted chunk against the recorded one on N\n"
+             "held-out and N training episodes (every 5th step; normalised L1 per dim, gripper sign agreement;\n"
+             "0: skip), in report.json under meta.open_loop.\n"
              "Writes report.json, report.md, plots/ and videos/ into RUN_DIR (or --out).",
              run);
 

@@ -217,6 +217,20 @@ std::string report_markdown(const EvalReport& r) {
     }
     md << "![psnr](plots/wm_psnr.png) ![ssim](plots/wm_ssim.png)\n\n";
   }
+  if (r.meta.contains("open_loop") && r.meta["open_loop"].is_object() && !r.meta["open_loop"].empty()) {
+    // Written by rynn eval (train::open_loop_json): {"val"|"train": {chunks, l1, l1_first, l1_per_dim, gripper_agree}}.
+    md << "## Open-loop actions\n\nThe predicted chunk from recorded observations against the recorded chunk, "
+       << "every 5th step; mean |error| in normalised [-1, 1] units.\n\n"
+       << "| episodes | chunks | L1 (all) | L1 (first action) | L1 per dim | gripper sign agrees |\n|---|---|---|---|---|---|\n";
+    for (auto& [name, v] : r.meta["open_loop"].items()) {
+      std::string dims;
+      for (const auto& d : v.value("l1_per_dim", nlohmann::json::array())) dims += (dims.empty() ? "" : " ") + num(d.get<double>(), "%.3f");
+      md << "| " << name << " | " << v.value("chunks", 0) << " | " << num(v.value("l1", 0.0), "%.4f") << " | "
+         << num(v.value("l1_first", 0.0), "%.4f") << " | " << dims << " | " << num(100 * v.value("gripper_agree", 0.0), "%.1f")
+         << "% |\n";
+    }
+    md << "\n";
+  }
   if (!r.meta.empty()) md << "## Run\n\n```json\n" << r.meta.dump(2) << "\n```\n";
   return md.str();
 }

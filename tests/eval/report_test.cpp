@@ -61,6 +61,8 @@ TEST(Report, JsonMarkdownAndPlots) {
   EvalReport r;
   r.run = "tiny";
   r.meta = {{"head", "continuous"}, {"chunk", 5}};
+  r.meta["open_loop"]["val"] = {{"chunks", 12}, {"l1", 0.125}, {"l1_first", 0.0625}, {"l1_per_dim", {0.25, 0.5}},
+                                {"gripper_agree", 0.875}};
   r.rollout.trials = 10;
   r.suites.push_back(fake_suite("spatial", {fake_task(0, "bowl", 7, 10), fake_task(1, "plate", 10, 10)}));
   SuiteResult so = fake_suite("so100_block", {fake_task(0, "block_in_circle", 5, 10, "single"),
@@ -127,6 +129,7 @@ TEST(Report, JsonMarkdownAndPlots) {
   EXPECT_NE(s.find("| distractor | 0.0 | [0.0, 27.8] | 10 |"), std::string::npos);
   EXPECT_NE(s.find("| model vs truth | 24.50 | 81.00 | 12.00 | 3.5 | 24 |"), std::string::npos);
   EXPECT_NE(s.find("| reference vs truth | 30.00 | 81.00 | 12.00 | n/a | 24 |"), std::string::npos);
+  EXPECT_NE(s.find("| val | 12 | 0.1250 | 0.0625 | 0.250 0.500 | 87.5% |"), std::string::npos) << s;
 
   for (const char* png : {"success_spatial.png", "success_so100_block.png", "success_suites.png", "wm_psnr.png",
                           "wm_ssim.png", "wm_lpips_proxy.png", "wm_fvd_proxy.png"}) {

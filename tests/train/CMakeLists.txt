@@ -25,3 +25,4 @@ rynn_add_test(train_shipped_configs_tests SOURCES shipped_configs_test.cpp LIBS 
 if(TARGET rynn_train)
   rynn_add_test(train_dataset_tests SOURCES dataset_test.cpp LIBS rynn_train LABELS integration TIMEOUT 300)
 endif()
+rynn_add_test(train_open_loop_tests SOURCES open_loop_test.cpp LIBS rynn_train LABELS unit)

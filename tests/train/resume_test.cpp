@@ -91,6 +91,49 @@ TEST(TrainCli, KilledRunResumesToTheSameNumbers) {
       EXPECT_EQ(got[i][k].get<double>(), ref[i][k].get<double>()) << "line " << i << " key " << k;
 }
 
+// The open-loop action error of rynn eval on the run trained above: held-out and training episodes, disjoint,
+// every dim measured, the Markdown table written; --open-loop 0 leaves it out.
+TEST(EvalCli, ReportHasTheOpenLoopActionErrorOfHeldOutAndTrainingEpisodes) {
+  fs::path run = work() / "runs" / "straight";
+  ASSERT_TRUE(fs::exists(run / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
+  fs::path out = work() / "eval_open_loop";
+  fs::remove_all(out);
+  ASSERT_EQ(sh(bin() + " eval " + run.string() + " --policy-only --tasks 0 --trials 1 --videos 0 --threads 1 --open-loop 2 --out " +
+               out.string()),
+            0);
+  auto j = nlohmann::json::parse(std::ifstream(out / "report.json"));
+  const auto& ol = j.at("meta").at("open_loop");
+  std::vector<int64_t> seen;
+  for (const char* split : {"val", "train"}) {
+    const auto& s = ol.at(split);
+    EXPECT_GT(s.at("chunks").get<int>(), 0) << split;
+    ASSERT_EQ(s.at("l1_per_dim").size(), 7u) << split;
+    double mean = 0;
+    for (const auto& d : s.at("l1_per_dim")) {
+      EXPECT_GE(d.get<double>(), 0.0);
+      EXPECT_LE(d.get<double>(), 2.0);
+      mean += d.get<double>() / 7;
+    }
+    EXPECT_NEAR(s.at("l1").get<double>(), mean, 1e-9) << split;
+    EXPECT_GT(s.at("l1").get<double>(), 0.0) << split;  // a 20-step model does not reproduce its demos
+    EXPECT_GE(s.at("gripper_agree").get<double>(), 0.0);
+    EXPECT_LE(s.at("gripper_agree").get<double>(), 1.0);
+    for (const auto& e : s.at("episodes")) {
+      EXPECT_EQ(std::count(seen.begin(), seen.end(), e.get<int64_t>()), 0) << "episode " << e << " in both splits";
+      seen.push_back(e.get<int64_t>());
+    }
+  }
+  EXPECT_DOUBLE_EQ(j.at("open_loop_l1").get<double>(), ol.at("val").at("l1").get<double>());
+  std::ifstream md(out / "report.md");
+  std::string text((std::istreambuf_iterator<char>(md)), {});
+  EXPECT_NE(text.find("## Open-loop actions"), std::string::npos);
+  ASSERT_EQ(sh(bin() + " eval " + run.string() + " --policy-only --tasks 0 --trials 1 --videos 0 --threads 1 --open-loop 0 --out " +
+               out.string()),
+            0);
+  auto j0 = nlohmann::json::parse(std::ifstream(out / "report.json"));
+  EXPECT_FALSE(j0.at("meta").contains("open_loop"));
+}
+
 TEST(EvalCli, RunDirectoryWithoutCheckpointsIsOneClearError) {
   fs::path empty = work() / "not_a_run";
   fs::create_directories(empty);

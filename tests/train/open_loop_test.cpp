@@ -1,0 +1,151 @@
+// Open-loop action error: alignment of the predicted chunk with the recorded actions, the history the
+// predictor sees, and the normalised L1 against values computed here.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "train/open_loop.h"
+
+namespace {
+
+using namespace rynn;
+
+constexpr int kD = 7;
+
+// T steps, 2x2 frames, state[0] = t (so a predictor knows where it is), actions a[t][d] = sin(t + 0.7 d),
+// gripper +1 on steps 3..7, -1 elsewhere.
+data::Episode episode(int64_t T) {
+  data::Episode e;
+  e.instruction = "pick";
+  e.length = T;
+  e.height = e.width = 2;
+  e.front.assign(T * 12, 0);
+  e.wrist.assign(T * 12, 0);
+  e.state.assign(T * 8, 0.0f);
+  e.actions.resize(T * kD);
+  for (int64_t t = 0; t < T; ++t) {
+    e.state[t * 8] = (float)t;
+    e.front[t * 12] = (uint8_t)t;
+    for (int d = 0; d < kD - 1; ++d) e.actions[t * kD + d] = (float)std::sin(t + 0.7 * d);
+    e.actions[t * kD + 6] = (t >= 3 && t <= 7) ? 1.0f : -1.0f;
+  }
+  return e;
+}
+
+tok::BinTokenizer bins() {
+  tok::BinStats s;
+  s.name = "action";
+  s.lo.assign(kD, -1.0);
+  s.hi.assign(kD, 1.0);
+  s.lo[0] = -2.0;  // a non-identity normalisation on dim 0: u = (x + 2) / 3 * 2 - 1
+  s.hi[0] = 1.0;
+  return tok::BinTokenizer(s);
+}
+
+// Returns actions t + shift .. t + shift + K - 1 of e (clamped at the end), t read from the last state.
+std::function<train::ChunkPredictor(const data::Episode&)> oracle(int64_t K, int64_t shift) {
+  return [K, shift](const data::Episode& e) -> train::ChunkPredictor {
+    return [&e, K, shift](const sim::Observation& o) {
+      const int64_t t = (int64_t)o.state[0];
+      std::vector<std::vector<float>> c;
+      for (int64_t k = 0; k < K; ++k) {
+        const int64_t u = std::min(e.length - 1, t + shift + k);
+        c.emplace_back(e.actions.begin() + u * kD, e.actions.begin() + (u + 1) * kD);
+      }
+      return c;
+    };
+  };
+}
+
+TEST(OpenLoop, TheRecordedChunkHasNoErrorAndAShiftedOneHas) {
+  std::vector<data::Episode> eps{episode(12), episode(9)};
+  train::OpenLoopOptions o;
+  o.chunk = 4;
+  o.history = 2;
+  o.stride = 3;
+  auto b = bins();
+  auto s = train::open_loop_error(eps, {0, 1}, b, o, oracle(4, 0));
+  // t in {0, 3, 6} (t + 4 <= 12: 0..8) for episode 0 and {0, 3} (t + 4 <= 9: 0..5) for episode 1.
+  EXPECT_EQ(s.chunks, 5);
+  EXPECT_NEAR(s.l1, 0.0, 1e-12);
+  EXPECT_NEAR(s.gripper_agree, 1.0, 1e-12);
+  auto off = train::open_loop_error(eps, {0, 1}, b, o, oracle(4, 1));
+  EXPECT_GT(off.l1, 0.05);
+  EXPECT_LT(off.gripper_agree, 1.0);
+}
+
+TEST(OpenLoop, ZeroActionsGiveTheMeanNormalisedDistanceToZero) {
+  std::vector<data::Episode> eps{episode(10)};
+  train::OpenLoopOptions o;
+  o.chunk = 3;
+  o.history = 1;
+  o.stride = 4;  // t = 0, 4 (t + 3 <= 10: 0..7)
+  auto b = bins();
+  auto zero = [](const data::Episode&) -> train::ChunkPredictor {
+    return [](const sim::Observation&) { return std::vector<std::vector<float>>(3, std::vector<float>(kD, 0.0f)); };
+  };
+  auto s = train::open_loop_error(eps, {0}, b, o, zero);
+  ASSERT_EQ(s.chunks, 2);
+  const auto& e = eps[0];
+  std::vector<double> want(kD, 0.0);
+  double first = 0, agree = 0;
+  for (int64_t t : {0, 4})
+    for (int64_t k = 0; k < 3; ++k)
+      for (int d = 0; d < kD; ++d) {
+        const double x = e.actions[(t + k) * kD + d];
+        const double u = d == 0 ? (x + 2.0) / 3.0 * 2.0 - 1.0 : x;  // the statistics above
+        const double u0 = d == 0 ? 2.0 / 3.0 * 2.0 - 1.0 : 0.0;   // normalised 0
+        want[d] += std::abs(u - u0) / 6.0;
+        if (k == 0) first += std::abs(u - u0) / (2.0 * kD);
+        if (d == 6) agree += (x > 0) == false;
+      }
+  double mean = 0;
+  for (int d = 0; d < kD; ++d) {
+    EXPECT_NEAR(s.l1_per_dim[d], want[d], 1e-5) << "dim " << d;
+    mean += want[d] / kD;
+  }
+  EXPECT_NEAR(s.l1, mean, 1e-5);
+  EXPECT_NEAR(s.l1_first, first, 1e-5);
+  EXPECT_NEAR(s.gripper_agree, agree / 6.0, 1e-12);
+}
+
+TEST(OpenLoop, APredictorSeesTheHistoryInOrderEndingAtT) {
+  std::vector<data::Episode> eps{episode(8)};
+  train::OpenLoopOptions o;
+  o.chunk = 2;
+  o.history = 3;
+  o.stride = 2;  // t = 0, 2, 4, 6
+  auto b = bins();
+  std::vector<std::vector<int>> seen;
+  auto make = [&](const data::Episode&) -> train::ChunkPredictor {
+    seen.emplace_back();
+    auto* mine = &seen.back();
+    return [mine](const sim::Observation& obs) {
+      mine->push_back((int)obs.state[0]);
+      EXPECT_EQ((int)obs.front[0], (int)obs.state[0]);  // frame and state of the same step
+      EXPECT_TRUE(obs.wrist.empty());                    // wrist = false
+      return std::vector<std::vector<float>>(2, std::vector<float>(kD, 0.0f));
+    };
+  };
+  seen.reserve(8);
+  o.wrist = false;
+  train::open_loop_error(eps, {0}, b, o, make);
+  ASSERT_EQ(seen.size(), 4u);
+  EXPECT_EQ(seen[0], (std::vector<int>{0}));
+  EXPECT_EQ(seen[1], (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(seen[2], (std::vector<int>{2, 3, 4}));
+  EXPECT_EQ(seen[3], (std::vector<int>{4, 5, 6}));
+}
+
+TEST(OpenLoop, AWrongChunkLengthIsAnError) {
+  std::vector<data::Episode> eps{episode(6)};
+  train::OpenLoopOptions o;
+  o.chunk = 3;
+  auto b = bins();
+  auto s = [](const data::Episode&) -> train::ChunkPredictor {
+    return [](const sim::Observation&) { return std::vector<std::vector<float>>(2, std::vector<float>(kD, 0.0f)); };
+  };
+  EXPECT_ANY_THROW(train::open_loop_error(eps, {0}, b, o, s));
+}
+
+}  // namespace

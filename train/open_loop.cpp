@@ -1,0 +1,80 @@
+#include "train/open_loop.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "core/check.h"
+
+namespace rynn::train {
+
+sim::Observation observation_at(const data::Episode& e, int64_t t, bool wrist) {
+  RYNN_CHECK(t >= 0 && t < e.length) << "step " << t << " of an episode of " << e.length;
+  sim::Observation o;
+  o.height = e.height;
+  o.width = e.width;
+  const size_t fs = (size_t)e.height * e.width * 3;
+  o.front.assign(e.front.begin() + t * fs, e.front.begin() + (t + 1) * fs);
+  if (wrist) o.wrist.assign(e.wrist.begin() + t * fs, e.wrist.begin() + (t + 1) * fs);
+  o.state.assign(e.state.begin() + t * e.state_dim, e.state.begin() + (t + 1) * e.state_dim);
+  return o;
+}
+
+OpenLoopStats open_loop_error(const std::vector<data::Episode>& eps, const std::vector<int64_t>& ids,
+                              const tok::BinTokenizer& bins, const OpenLoopOptions& opt,
+                              const std::function<ChunkPredictor(const data::Episode&)>& make) {
+  RYNN_CHECK(opt.stride >= 1 && opt.chunk >= 1 && opt.history >= 1)
+      << "stride " << opt.stride << ", chunk " << opt.chunk << ", history " << opt.history;
+  const int D = bins.dim();
+  const int64_t K = opt.chunk;
+  OpenLoopStats s;
+  s.l1_per_dim.assign(D, 0.0);
+  double first = 0, agree = 0;
+  for (int64_t id : ids) {
+    const data::Episode& e = eps.at(id);
+    RYNN_CHECK(e.action_dim == D) << "episode " << id << ": action_dim " << e.action_dim << ", the statistics' " << D;
+    for (int64_t t = 0; t + K <= e.length; t += opt.stride) {
+      ChunkPredictor p = make(e);
+      std::vector<std::vector<float>> pred;
+      for (int64_t u = std::max<int64_t>(0, t - opt.history + 1); u <= t; ++u) pred = p(observation_at(e, u, opt.wrist));
+      RYNN_CHECK((int64_t)pred.size() == K) << "chunk of " << pred.size() << ", expected " << K;
+      for (int64_t k = 0; k < K; ++k) {
+        RYNN_CHECK((int)pred[k].size() == D) << "action of " << pred[k].size() << " values, expected " << D;
+        const float* truth = e.actions.data() + (t + k) * D;
+        for (int d = 0; d < D; ++d) {
+          const double err = std::abs(bins.normalise(pred[k][d], d) - bins.normalise(truth[d], d));
+          s.l1_per_dim[d] += err;
+          if (k == 0) first += err;
+        }
+        if (D == 7) agree += (pred[k][6] > 0) == (truth[6] > 0);
+      }
+      ++s.chunks;
+    }
+  }
+  if (s.chunks == 0) return s;
+  for (auto& v : s.l1_per_dim) v /= double(s.chunks * K);
+  for (double v : s.l1_per_dim) s.l1 += v / D;
+  s.l1_first = first / double(s.chunks * D);
+  s.gripper_agree = D == 7 ? agree / double(s.chunks * K) : 0.0;
+  return s;
+}
+
+OpenLoopStats open_loop_actions(const LoadedRun& run, const std::vector<data::Episode>& eps,
+                                const std::vector<int64_t>& ids, int64_t stride, const ModelPolicyOptions& opt) {
+  OpenLoopOptions o;
+  o.chunk = run.cfg.sequence.chunk;
+  o.history = run.cfg.sequence.history;
+  o.stride = stride;
+  o.wrist = run.cfg.sequence.wrist;
+  return open_loop_error(eps, ids, *run.tok.action_bins, o, [&](const data::Episode& e) -> ChunkPredictor {
+    auto p = std::make_shared<ModelPolicy>(run, e.instruction, opt);
+    return [p](const sim::Observation& obs) { return p->predict_chunk(obs); };
+  });
+}
+
+nlohmann::json open_loop_json(const OpenLoopStats& s) {
+  return {{"chunks", s.chunks}, {"l1", s.l1}, {"l1_first", s.l1_first}, {"l1_per_dim", s.l1_per_dim},
+          {"gripper_agree", s.gripper_agree}};
+}
+
+}  // namespace rynn::train

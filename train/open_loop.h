@@ -1,0 +1,53 @@
+#pragma once
+// Open-loop action error: the chunk a policy predicts from a recorded observation history, against the chunk
+// the demonstration recorded there. It separates "the model does not fit its data" (large error on training
+// episodes) from "it fits but drifts in closed loop" (small error, low success).
+//   For each episode and every `stride`-th t with t + K <= T: a fresh predictor sees the observations
+//   max(0, t-M+1) .. t in order (frames and the state of each step); its last K x D chunk is compared with
+//   actions t .. t+K-1 in the normalised [-1, 1] action space of `bins`.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "data/episode.h"
+#include "sim/observation.h"
+#include "tokenizers/bins.h"
+#include "train/model_policy.h"
+
+namespace rynn::train {
+
+struct OpenLoopStats {
+  int64_t chunks = 0;               // predictions compared
+  std::vector<double> l1_per_dim;   // (D) mean |pred - truth|, normalised units, over chunks x K
+  double l1 = 0;                    // mean over dims
+  double l1_first = 0;              // mean over dims of the chunk's first action only
+  double gripper_agree = 0;         // fraction of the K x chunks gripper commands with the recorded sign (D = 7)
+};
+
+// One chunk predictor: called with the history's observations in order, the last call's K x D raw chunk counts.
+using ChunkPredictor = std::function<std::vector<std::vector<float>>(const sim::Observation&)>;
+
+struct OpenLoopOptions {
+  int64_t chunk = 5;     // K
+  int64_t history = 2;   // M
+  int64_t stride = 5;
+  bool wrist = true;     // fill Observation::wrist
+};
+
+// make(e) returns a fresh predictor (empty history) for episode e; called once per compared chunk.
+OpenLoopStats open_loop_error(const std::vector<data::Episode>& eps, const std::vector<int64_t>& ids,
+                              const tok::BinTokenizer& bins, const OpenLoopOptions& opt,
+                              const std::function<ChunkPredictor(const data::Episode&)>& make);
+
+// A trained run's policy (opt: its head and blind setting; replan is not used), K, M and wrist of its config.
+OpenLoopStats open_loop_actions(const LoadedRun& run, const std::vector<data::Episode>& eps,
+                                const std::vector<int64_t>& ids, int64_t stride, const ModelPolicyOptions& opt = {});
+nlohmann::json open_loop_json(const OpenLoopStats& s);
+
+// The observation of step t of a recorded episode (frames as stored, state; wrist only when asked).
+sim::Observation observation_at(const data::Episode& e, int64_t t, bool wrist);
+
+}  // namespace rynn::train
