@@ -106,6 +106,7 @@ int run(const std::vector<std::string>& argv) {
     ro.wait_steps = (int)cfg.eval.wait_steps;
     ro.res = (int)cfg.data.render_res;
     ro.threads = (int)a.get_int("--threads", 2);
+    ro.progress = true;
     ro.videos_per_task = (int)a.get_int("--videos", cfg.eval.videos);
     ro.video_dir = (fs::path(out) / "videos").string();
     train::ModelPolicyOptions po;

@@ -73,6 +73,7 @@ RYNN_COMMAND("eval-expert", "closed-loop evaluation of the scripted expert (or a
                opt.videos_per_task = static_cast<int>(args.get_int("--videos", 0));
                opt.video_dir = (std::filesystem::path(out) / "videos").string();
                opt.policy_per_episode = true;
+               opt.progress = true;
                const uint64_t seed = static_cast<uint64_t>(args.get_int("--seed", 0));
                const std::vector<int> tasks = args.has("--tasks") ? parse_list(args.get("--tasks", ""), "--tasks")
                                                                   : std::vector<int>{};

@@ -6,10 +6,13 @@
 #include <chrono>
 #include <exception>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
 
 #include "core/check.h"
+#include "core/progress.h"
 #include "eval/rollout_video.h"
 
 namespace rynn::eval {
@@ -90,8 +93,10 @@ SuccessStats summarize(const std::vector<EpisodeResult>& episodes) {
   return s;
 }
 
-TaskResult evaluate_task(const std::string& suite, int task, const PolicyFactory& factory,
-                         const RolloutEvalOptions& opt) {
+namespace {
+// evaluate_task with a callback after each finished episode (called under a lock).
+TaskResult evaluate_task_notify(const std::string& suite, int task, const PolicyFactory& factory,
+                                const RolloutEvalOptions& opt, const std::function<void(const EpisodeResult&)>& done) {
   RYNN_CHECK(factory) << "evaluate_task: no policy factory";
   RYNN_CHECK(opt.trials >= 1) << "trials = " << opt.trials;
   if (opt.first_init < 0 || opt.first_init + opt.trials > sim::kNumInitStates)
@@ -143,6 +148,10 @@ TaskResult evaluate_task(const std::string& suite, int task, const PolicyFactory
           r.video = path;
         }
         out.episodes[i] = r;
+        if (done) {
+          std::lock_guard<std::mutex> lock(mu);
+          done(r);
+        }
       }
     } catch (...) {
       std::lock_guard<std::mutex> lock(mu);
@@ -156,6 +165,12 @@ TaskResult evaluate_task(const std::string& suite, int task, const PolicyFactory
   if (error) std::rethrow_exception(error);
   out.stats = summarize(out.episodes);
   return out;
+}
+}  // namespace
+
+TaskResult evaluate_task(const std::string& suite, int task, const PolicyFactory& factory,
+                         const RolloutEvalOptions& opt) {
+  return evaluate_task_notify(suite, task, factory, opt, nullptr);
 }
 
 SuiteResult evaluate_suite(const std::string& suite, const std::vector<int>& tasks, const PolicyFactory& factory,
@@ -173,8 +188,16 @@ SuiteResult evaluate_suite(const std::string& suite, const std::vector<int>& tas
   std::vector<EpisodeResult> all;
   std::vector<std::string> order;
   std::vector<std::vector<EpisodeResult>> by_setting;
+  std::unique_ptr<Progress> bar;
+  int64_t finished = 0, successes = 0;
+  if (opt.progress) bar = std::make_unique<Progress>("eval " + suite, (int64_t)ids.size() * opt.trials);
+  auto done = [&](const EpisodeResult& r) {
+    ++finished;
+    successes += r.success;
+    bar->update(finished, std::to_string(successes) + "/" + std::to_string(finished) + " success");
+  };
   for (int id : ids) {
-    s.tasks.push_back(evaluate_task(suite, id, factory, opt));
+    s.tasks.push_back(evaluate_task_notify(suite, id, factory, opt, bar ? std::function<void(const EpisodeResult&)>(done) : nullptr));
     const TaskResult& tr = s.tasks.back();
     all.insert(all.end(), tr.episodes.begin(), tr.episodes.end());
     s.mean_task_success += tr.stats.success_rate / static_cast<double>(ids.size());
@@ -189,6 +212,7 @@ SuiteResult evaluate_suite(const std::string& suite, const std::vector<int>& tas
       v.insert(v.end(), tr.episodes.begin(), tr.episodes.end());
     }
   }
+  if (bar) bar->finish(std::to_string(successes) + "/" + std::to_string(finished) + " success");
   s.stats = summarize(all);
   for (size_t i = 0; i < order.size(); ++i) s.settings.push_back({order[i], summarize(by_setting[i])});
   s.wall_s = seconds(t0, Clock::now());

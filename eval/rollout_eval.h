@@ -37,6 +37,7 @@ struct RolloutEvalOptions {
   int videos_per_task = 0;          // record the first N trials of each task to mp4
   std::string video_dir;            // where the videos go (required when videos_per_task > 0)
   double video_fps = 20.0;
+  bool progress = false;            // evaluate_suite: a progress bar (episodes done, successes, ETA) on stderr
 };
 
 struct EpisodeResult {

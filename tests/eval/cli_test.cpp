@@ -229,5 +229,19 @@ TEST(MetricsCli, HelpDescribesTheProxies) {
   EXPECT_NE(r.out.find("not comparable with published FVD"), std::string::npos) << r.out;
 }
 
+// eval-expert end to end: the scripted expert solves its task, and stderr has the progress line (done episodes,
+// successes) that a user watches during a long evaluation.
+TEST(EvalExpertCli, SolvesTheTaskAndShowsProgress) {
+  const fs::path out = scratch() / "expert";
+  const Result r = rynn({"eval-expert", "--suite", "spatial", "--tasks", "0", "--trials", "2", "--res", "0", "--threads", "1",
+                         "--out", out.string()});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_DOUBLE_EQ(j.at("success_rate").get<double>(), 1.0) << j.dump();
+  EXPECT_NE(r.err.find("eval spatial 2/2"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("2/2 success"), std::string::npos) << r.err;
+  expect_error({"eval-expert", "--suite", "spatial", "--trials", "0", "--out", out.string()}, "--trials must be >= 1");
+}
+
 }  // namespace
 }  // namespace rynn::eval
