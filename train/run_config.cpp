@@ -65,6 +65,9 @@ void ModelConfig::visit(ConfigVisitor& v) {
   v.field("head_ffn", head_ffn, "Action Transformer FFN size", at_least(1));
   v.field("head_dropout", head_dropout, "Action Transformer dropout", unit_interval());
   v.choice("head_queries", head_queries, {"per_step", "per_scalar"}, "learnable queries: one per chunk step or per scalar");
+  v.choice("embed_init", embed_init, {"random", "structured"},
+           "initial token embeddings: random, or structured (image codes from the VQ codebook, state/action bins "
+           "from Fourier features of the bin value)");
   v.field("dropout", dropout, "decoder dropout", unit_interval());
 }
 

@@ -74,6 +74,7 @@ struct ModelConfig {
   int64_t head_ffn = 512;
   double head_dropout = 0.1;
   std::string head_queries = "per_step";  // per_step (ACT) | per_scalar (reference)
+  std::string embed_init = "random";      // random | structured (train/embed_init.h: codebook / bin features)
   double dropout = 0.0;
   void visit(ConfigVisitor& v);
 };

@@ -19,6 +19,7 @@
 #include "train/checkpoint.h"
 #include "train/dataset.h"
 #include "train/distributed.h"
+#include "train/embed_init.h"
 #include "train/plot.h"
 #include "train/vq_trainer.h"
 #include "tokenizers/vq_image_tokenizer.h"
@@ -150,7 +151,11 @@ TrainResult run_training(const RunConfig& cfg, const TrainOptions& opt) {
 
   // Model and optimizer.
   Rng init_rng((uint64_t)cfg.train.seed);
-  nn::ActionWorldModel model(model_config(cfg, *tok.vocab, action_dim), init_rng);
+  const nn::ActionWorldModelConfig mcfg = model_config(cfg, *tok.vocab, action_dim);
+  nn::ActionWorldModel model(mcfg, init_rng);
+  if (cfg.model.embed_init == "structured")  // (a resumed run overwrites it with the checkpoint below)
+    init_structured_embeddings(model.decoder.model.embed_tokens.weight, *tok.vocab, tok.image.get(),
+                               mcfg.decoder.init_std, (uint64_t)cfg.train.seed + 29);
   model.train();
   ParamGroup decay{{}, (float)cfg.train.weight_decay}, plain{{}, 0.0f};
   for (auto& [name, p] : model.named_parameters()) (no_decay(name, p) ? plain : decay).params.push_back(p);
