@@ -87,10 +87,15 @@ int run(const std::vector<std::string>& argv) {
     };
     set_num_threads(0);
     nlohmann::json ol;
-    for (auto [name, ids] : {std::pair{"val", first_n(run.val_episodes)}, std::pair{"train", first_n(run.train_episodes)}}) {
-      if (ids.empty()) continue;
-      ol[name] = train::open_loop_json(train::open_loop_actions(run, episodes(), ids, 5, {head, 0, a.has("--blind")}));
-      ol[name]["episodes"] = ids;
+    if (!fs::exists(cfg.data.path)) {  // a run directory copied without its dataset: the closed loop needs none
+      std::fprintf(stderr, "warning: %s: no dataset, so no open-loop action error (--open-loop 0 silences this)\n",
+                   cfg.data.path.c_str());
+    } else {
+      for (auto [name, ids] : {std::pair{"val", first_n(run.val_episodes)}, std::pair{"train", first_n(run.train_episodes)}}) {
+        if (ids.empty()) continue;
+        ol[name] = train::open_loop_json(train::open_loop_actions(run, episodes(), ids, 5, {head, 0, a.has("--blind")}));
+        ol[name]["episodes"] = ids;
+      }
     }
     if (!ol.empty()) {
       rep.meta["open_loop"] = ol;

@@ -55,13 +55,21 @@ std::shared_ptr<tok::VqImageTokenizer> small_vq(int64_t codes) {
   return std::make_shared<tok::VqImageTokenizer>(m);
 }
 
-TEST(EmbedInit, BinsAreOrdinalCodesFollowTheCodebookTextIsUntouched) {
+tok::Vocab vocab_of(int32_t text, int32_t codes) {
   tok::VocabConfig vc;
-  vc.text_size = 40;
-  vc.codebook_size = 16;
-  tok::Vocab vocab(vc);
+  vc.text_size = text;
+  vc.codebook_size = codes;
+  return tok::Vocab(vc);
+}
+
+Tensor random_rows(const tok::Vocab& vocab) {
   Rng rng(1);
-  Tensor w = nn::init_normal({vocab.size(), kD}, rng, kStd);
+  return nn::init_normal({vocab.size(), kD}, rng, kStd);
+}
+
+TEST(EmbedInit, BinsAreOrdinalCodesFollowTheCodebookTextIsUntouched) {
+  const tok::Vocab vocab = vocab_of(40, 16);
+  Tensor w = random_rows(vocab);
   Tensor before = w.clone();
   auto vq = small_vq(16);
   train::init_structured_embeddings(w, vocab, vq.get(), kStd, 7);
@@ -102,12 +110,8 @@ TEST(EmbedInit, BinsAreOrdinalCodesFollowTheCodebookTextIsUntouched) {
 }
 
 TEST(EmbedInit, ACodebookOfAnotherSizeIsAnError) {
-  tok::VocabConfig vc;
-  vc.text_size = 8;
-  vc.codebook_size = 32;
-  tok::Vocab vocab(vc);
-  Rng rng(1);
-  Tensor w = nn::init_normal({vocab.size(), kD}, rng, kStd);
+  const tok::Vocab vocab = vocab_of(8, 32);
+  Tensor w = random_rows(vocab);
   auto vq = small_vq(16);
   try {
     train::init_structured_embeddings(w, vocab, vq.get(), kStd, 7);
