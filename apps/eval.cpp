@@ -78,10 +78,11 @@ int run(const std::vector<std::string>& argv) {
     if (eps.empty()) eps = train::load_episodes(cfg.data);
     return eps;
   };
-  if (a.get_int("--open-loop", 4) < 0) throw_error("rynn eval: --open-loop must be >= 0 (0: skip), got ", a.get("--open-loop", ""));
-  if (!a.has("--wm-only") && a.get_int("--open-loop", 4) > 0) {
+  const int64_t n_open_loop = a.get_int("--open-loop", 4);
+  if (n_open_loop < 0) throw_error("rynn eval: --open-loop must be >= 0 (0: skip), got ", n_open_loop);
+  if (!a.has("--wm-only") && n_open_loop > 0) {
     // Open-loop action error on held-out and on training episodes (the same number of each).
-    const int64_t n = a.get_int("--open-loop", 4);
+    const int64_t n = n_open_loop;
     auto first_n = [n](const std::vector<int64_t>& v) {
       return std::vector<int64_t>(v.begin(), v.begin() + std::min<int64_t>(n, (int64_t)v.size()));
     };

@@ -67,7 +67,7 @@ void ModelConfig::visit(ConfigVisitor& v) {
   v.choice("head_queries", head_queries, {"per_step", "per_scalar"}, "learnable queries: one per chunk step or per scalar");
   v.choice("embed_init", embed_init, {"random", "structured"},
            "initial token embeddings: random, or structured (image codes from the VQ codebook, state/action bins "
-           "from Fourier features of the bin value)");
+           "from smooth features of the bin value; train/embed_init.h)");
   v.field("dropout", dropout, "decoder dropout", unit_interval());
 }
 
