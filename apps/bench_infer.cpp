@@ -1,4 +1,4 @@
-// needs: nn
+// needs: nn train
 // rynn bench infer --config CONFIG: inference speed of the action-world model at the config's dimensions
 // (random weights): continuous chunks (Action Transformer), discrete chunks decoded block by block and in
 // parallel (KV cache), and one world-model frame (greedy image tokens + VQ-GAN decode).
@@ -40,7 +40,7 @@ double median_s(int reps, F f) {
 
 int run(const std::vector<std::string>& argv) {
   rynn::app::Args args("bench infer", argv, {"--config", "--threads", "--reps", "--seed"});
-  const auto spec = rynn::app::read_model_spec(args.require("--config"));
+  const auto spec = rynn::app::read_model_spec(args.require("--config"), args.positional());  // key=value overrides
   rynn::set_num_threads((int)args.get_int("--threads", 0));
   const int reps = std::max<long>(1, args.get_int("--reps", 3));
   rynn::nn::ActionWorldModelConfig c;
@@ -117,9 +117,12 @@ int run(const std::vector<std::string>& argv) {
 }  // namespace
 
 RYNN_COMMAND("bench infer", "action frequency (Hz) of continuous / discrete chunks and world-model frame time",
-             "usage: rynn bench infer --config CONFIG [--threads N] [--reps 3] [--seed 0]\n\n"
+             "usage: rynn bench infer --config CONFIG [key.sub=value ...] [--threads N] [--reps 3] [--seed 0]\n\n"
              "Builds the action-world model of CONFIG (docs/model.md; random weights) and times, on one prompt:\n"
              "a continuous chunk (decoder over the prompt + Action Transformer), a discrete chunk decoded block by\n"
              "block and with all K blocks in parallel (KV cache, action mask), and one world-model frame (greedy\n"
-             "image tokens for every camera + VQ-GAN decode). Hz = K actions / chunk time.",
+             "image tokens for every camera + VQ-GAN decode). Hz = K actions / chunk time.\n"
+             "CONFIG may be a run config: base: is followed and key.sub=value overrides apply as for rynn train.\n"
+             "A run's vocabulary comes from its tokenizers, not its config: give model.vocab (65536 otherwise;\n"
+             "the configs/small/ runs have 1902, the rows of their embedding table).",
              run);

@@ -1,4 +1,4 @@
-// needs: nn
+// needs: nn train
 // rynn model info CONFIG: parameter counts, tokens per sample and training memory of a model config,
 // computed from the dimensions alone (the model is never allocated). Schema: docs/model.md.
 #include <algorithm>
@@ -17,8 +17,9 @@ namespace {
 
 int run(const std::vector<std::string>& argv) {
   rynn::app::Args args("model info", argv, {});
-  if (args.positional().size() != 1) rynn::throw_error("rynn model info: needs one CONFIG file");
-  const rynn::app::ModelSpec m = rynn::app::read_model_spec(args.positional()[0]);
+  const auto& pos = args.positional();
+  if (pos.empty()) rynn::throw_error("rynn model info: needs a CONFIG file (then optional key.sub=value overrides)");
+  const rynn::app::ModelSpec m = rynn::app::read_model_spec(pos[0], {pos.begin() + 1, pos.end()});
   const auto& d = m.d;
   const auto& h = m.h;
   const auto& v = m.v;
@@ -61,7 +62,7 @@ int run(const std::vector<std::string>& argv) {
 }  // namespace
 
 RYNN_COMMAND("model info", "parameters, tokens per sample and training memory of a config (no allocation)",
-             "usage: rynn model info CONFIG\n\n"
+             "usage: rynn model info CONFIG [key.sub=value ...]\n\n"
              "Reads model:, sequence:, vq:, data.image_size and train.batch of CONFIG (docs/model.md) and prints\n"
              "{params_total, params{...}, tokens_per_vla_sample, tokens_per_wm_sample, train_memory_bytes{weights,\n"
              "gradients, adamw_state, activations, total}}. Activations are those rynn's decoder keeps for backward\n"

@@ -1,10 +1,12 @@
 #pragma once
-// YAML -> model config structs for the `model` and `bench infer` commands (schema: docs/model.md).
+// YAML -> model config structs for the `model info` and `bench infer` commands (schema: docs/model.md).
 // Reads model:, sequence:, vq:, data.image_size and train.batch; unknown keys under model: are errors.
-// Defaults are those of train/run_config.h (the small tier) where that file has the key.
+// Defaults are those of train/run_config.h (the small tier) where that file has the key. The file may inherit
+// (`base: other.yaml`) and take `key.sub=value` overrides, as `rynn train` does (train/config_io.h).
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -13,12 +15,18 @@
 #include "nn/action_head.h"
 #include "nn/decoder_config.h"
 #include "nn/vq/vqgan_config.h"
+#include "train/config_io.h"
 
 namespace rynn::app {
 
 struct Reader {
   std::string file;
   YAML::Node root;
+  std::map<std::string, std::string> origin;  // "section.key" -> "file:line" or "command line ..." (ConfigTree)
+  std::string where(const std::string& section, const std::string& key) const {
+    auto it = origin.find(section + "." + key);
+    return it == origin.end() ? file : it->second;
+  }
   // Every key of `section` must be in `known` (others are errors naming the file and key).
   void check_keys(const char* section, const std::set<std::string>& known) const {
     YAML::Node s = root[section];
@@ -27,7 +35,7 @@ struct Reader {
     for (auto it = s.begin(); it != s.end(); ++it) {
       std::string k = it->first.as<std::string>();
       if (!known.count(k))
-        rynn::throw_error(file, ":", it->first.Mark().line + 1, ": ", section, ".", k, ": unknown key (docs/model.md)");
+        rynn::throw_error(where(section, k), ": ", section, ".", k, ": unknown key (docs/model.md)");
     }
   }
   template <class T>
@@ -37,12 +45,12 @@ struct Reader {
     try {
       return s[key].as<T>();
     } catch (const YAML::Exception&) {
-      rynn::throw_error(file, ":", s[key].Mark().line + 1, ": ", section, ".", key, ": wrong type");
+      rynn::throw_error(where(section, key), ": ", section, ".", key, ": wrong type");
     }
   }
   int64_t pos(const char* section, const char* key, int64_t def) const {
     int64_t v = get<int64_t>(section, key, def);
-    if (v <= 0) rynn::throw_error(file, ": ", section, ".", key, ": must be > 0, got ", v);
+    if (v <= 0) rynn::throw_error(where(section, key), ": ", section, ".", key, ": must be > 0, got ", v);
     return v;
   }
 };
@@ -58,22 +66,16 @@ struct ModelSpec {
   bool state = true;
 };
 
-inline ModelSpec read_model_spec(const std::string& file) {
-  Reader r{file, {}};
-  try {
-    r.root = YAML::LoadFile(r.file);
-  } catch (const YAML::BadFile&) {
-    rynn::throw_error(r.file, ": cannot read the file");
-  } catch (const YAML::Exception& e) {
-    rynn::throw_error(r.file, ":", e.mark.line + 1, ": YAML syntax error: ", e.msg);
-  }
+inline ModelSpec read_model_spec(const std::string& file, const std::vector<std::string>& overrides = {}) {
+  rynn::train::ConfigTree tree = rynn::train::load_config_tree(file, overrides);  // base: chain, then overrides
+  Reader r{file, tree.root, tree.origin};
   ModelSpec m;
   auto& d = m.d;
   auto& h = m.h;
   auto& v = m.v;
   r.check_keys("model", {"d_model", "layers", "heads", "ffn", "vocab", "head_dim", "rms_eps", "rope_theta", "qk_norm",
                          "head", "alpha", "image_weight", "z_loss", "dropout", "head_d", "head_layers", "head_heads",
-                         "head_ffn", "head_dropout", "head_queries", "head_mlp_hidden", "head_mlp_blocks",
+                         "head_ffn", "head_dropout", "head_queries", "head_mlp_hidden", "head_mlp_blocks", "embed_init",
                          "action_dim", "state_dim", "text_tokens", "wm_text_tokens", "param_bytes", "act_bytes"});
 
   d.d_model = r.pos("model", "d_model", 256);

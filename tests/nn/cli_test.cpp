@@ -86,3 +86,48 @@ TEST(Cli, BenchInferReportsEveryFigure) {
   EXPECT_EQ(j["chunk"], 3);
   EXPECT_EQ(j["wm_frame_tokens"], 4 + 4 * 5);  // one camera, 4x4 codes with row breaks
 }
+
+// A run config: `base:` is followed (configs/small/*.yaml take their VQ-GAN from vq.yaml) and key=value
+// overrides apply as for `rynn train`; a bad override is one error naming the command line.
+TEST(Cli, ModelInfoFollowsBaseAndOverrides) {
+  REQUIRE_RYNN();
+  const std::string small = std::string(RYNN_SOURCE_DIR) + "/configs/small/";
+  auto info = [&](const std::string& args) {
+    int rc = 0;
+    std::string out = run_rynn("model info " + args, &rc);
+    EXPECT_EQ(rc, 0) << out;
+    return nlohmann::json::parse(out);
+  };
+  auto run = info(small + "spatial_continuous.yaml model.vocab=1902");
+  auto base = info(small + "vq.yaml");
+  auto narrower = info(small + "vq.yaml vq.channels=8");
+  EXPECT_EQ(run["params"]["vq_gan_frozen"], base["params"]["vq_gan_frozen"]);
+  EXPECT_LT(narrower["params"]["vq_gan_frozen"].get<int64_t>(), base["params"]["vq_gan_frozen"].get<int64_t>());
+  // 1 BOS + 24 text + 10 state + 2 frames x 2 cameras x (4 + 8 x 9) + K x 9, K = 10 in the file, 5 overridden.
+  EXPECT_EQ(run["tokens_per_vla_sample"].get<int64_t>(), 1 + 24 + 10 + 4 * 76 + 10 * 9);
+  auto k5 = info(small + "spatial_continuous.yaml model.vocab=1902 sequence.chunk=5");
+  EXPECT_EQ(k5["tokens_per_vla_sample"].get<int64_t>(), 1 + 24 + 10 + 4 * 76 + 5 * 9);
+  auto big = info(small + "spatial_continuous.yaml model.vocab=4000");
+  // embed_tokens and lm_head each grow by (4000 - 1902) x d_model 256.
+  EXPECT_EQ(big["params"]["decoder"].get<int64_t>() - run["params"]["decoder"].get<int64_t>(), 2 * (4000 - 1902) * 256);
+
+  int rc = 0;
+  std::string out = run_rynn("model info " + small + "spatial_continuous.yaml model.bogus=1", &rc, true);
+  EXPECT_NE(rc, 0);
+  EXPECT_NE(out.find("command line model.bogus=1"), std::string::npos) << out;
+  out = run_rynn("model info " + small + "spatial_continuous.yaml model.d_model", &rc, true);
+  EXPECT_NE(rc, 0);
+  EXPECT_NE(out.find("key.sub=value"), std::string::npos) << out;
+}
+
+TEST(Cli, BenchInferTakesOverrides) {
+  REQUIRE_RYNN();
+  int rc = 0;
+  std::string out = run_rynn(std::string("bench infer --threads 1 --reps 1 --config ") + RYNN_SOURCE_DIR +
+                                 "/tests/fixtures/nn/tiny_infer.yaml sequence.chunk=2 sequence.wrist=true",
+                             &rc);
+  ASSERT_EQ(rc, 0) << out;
+  auto j = nlohmann::json::parse(out);
+  EXPECT_EQ(j["chunk"], 2);
+  EXPECT_EQ(j["wm_frame_tokens"], 2 * (4 + 4 * 5));  // two cameras now
+}
