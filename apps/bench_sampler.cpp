@@ -97,7 +97,7 @@ int run(const std::vector<std::string>& argv) {
     sc.prefetch = 2;
     rynn::data::Sampler s(tokenized, *tok.builder, pad, sc);
     rynn::Rng init((uint64_t)cfg.train.seed), drop((uint64_t)cfg.train.seed + 17);
-    rynn::nn::ActionWorldModel model(rynn::train::model_config(cfg, *tok.vocab, train_eps[0].action_dim), init);
+    rynn::nn::ActionWorldModel model(rynn::train::model_config(cfg, *tok.vocab, train_eps[0].action_dim, train_eps[0].state_dim), init);
     model.train();
     std::vector<rynn::Tensor> params = model.parameters();
     rynn::AdamWConfig ac;

@@ -119,6 +119,9 @@ Batch Sampler::build(int64_t step) const {
   b.loss_kind = Tensor::zeros({b.B, b.T}, DType::I64);
   b.mask = Tensor::zeros({b.B, b.T, b.T}, DType::U8);
   b.action_target = Tensor::zeros({b.B, b.chunk, b.action_dim});
+  int64_t state_dim = 0;
+  for (auto& s : samples) state_dim = std::max<int64_t>(state_dim, (int64_t)s.state.size());
+  if (state_dim > 0) b.state = Tensor::zeros({b.B, state_dim});
   int64_t* ids = b.ids.data_i64();
   int64_t* tg = b.labels.data_i64();
   int64_t* tk = b.loss_kind.data_i64();
@@ -141,6 +144,7 @@ Batch Sampler::build(int64_t step) const {
     if (s.kind == tok::SampleKind::kVla) {
       RYNN_CHECK((int64_t)s.action_target.size() == b.chunk * b.action_dim) << "sampler: action target size";
       std::copy(s.action_target.begin(), s.action_target.end(), b.action_target.data() + i * b.chunk * b.action_dim);
+      if (!s.state.empty()) std::copy(s.state.begin(), s.state.end(), b.state.data() + i * state_dim);
     }
     b.tokens += L;
   }

@@ -55,6 +55,7 @@ struct Batch {
   std::vector<uint8_t> is_vla;              // per sample
   int64_t chunk = 0, action_dim = 0;
   Tensor action_target;  // (B, chunk, action_dim) F32 in [-1, 1] (WM rows: zeros)
+  Tensor state;          // (B, state_dim) F32 normalised state of VLA rows (WM rows: zeros); undefined without state
   int64_t tokens = 0;    // non-pad tokens
   int64_t step = 0;      // index of this batch in the stream
 };

@@ -5,6 +5,10 @@
 //   ctx = in_proj(hidden[:, :Pmax]) (B, Pmax, d_head); queries (Q, d_head) appended -> (B, Pmax + Q, d_head)
 //   encoder layers (bidirectional; keys beyond prefix_len[b] are padding and masked out), no positional encoding
 //   out = MlpResNet(encoded queries) -> (B, K, D) in normalised [-1, 1] action space.
+// Optional (state_dim > 0; not in the paper): the robot state (B, S) in normalised [-1, 1] units enters as one more
+// context token, state_proj(state) (B, 1, d_head), placed between the context and the queries; the decoder still
+// sees the state as bin tokens. A small model trained from scratch reads the state bins imprecisely
+// (docs/RESULTS.md); this gives the head the numbers themselves, as ACT feeds its proprio.
 // Queries: one per chunk step (Q = K, each emits D values, ACT style) or one per action scalar (Q = K*D, each
 // emits 1 value, as the reference implementation).
 #include <memory>
@@ -30,6 +34,7 @@ struct ActionHeadConfig {
   bool query_per_scalar = true;    // true: K*D queries (reference); false: K queries (ACT)
   int64_t mlp_hidden = 1024;
   int64_t mlp_blocks = 2;
+  int64_t state_dim = 0;           // > 0: the normalised state is a context token (state_proj); 0: none
   int64_t num_queries() const { return query_per_scalar ? chunk * action_dim : chunk; }
   int64_t num_parameters() const;
 };
@@ -37,10 +42,13 @@ struct ActionHeadConfig {
 class ActionHead : public Module {
  public:
   ActionHead(const ActionHeadConfig& cfg, Rng& rng);
-  // hidden (B, T, d_model); prefix_len: B values in [1, T]. drop_rng drives dropout in training mode.
-  Tensor forward(const Tensor& hidden, const std::vector<int64_t>& prefix_len, Rng& drop_rng) const;  // (B, K, D)
-  // The (B, S, S) key-padding mask used above (S = max prefix + Q): 1 where the key is a real context token or a query.
-  static Tensor padding_mask(const std::vector<int64_t>& prefix_len, int64_t pmax, int64_t queries);
+  // hidden (B, T, d_model); prefix_len: B values in [1, T]; state (B, state_dim) F32, given exactly when
+  // state_dim > 0. drop_rng drives dropout in training mode.
+  Tensor forward(const Tensor& hidden, const std::vector<int64_t>& prefix_len, Rng& drop_rng,
+                 const Tensor& state = Tensor()) const;  // (B, K, D)
+  // The (B, S, S) key-padding mask used above (S = max prefix + extra + Q): 1 where the key is a real context
+  // token, the state token or a query (`extra` tokens after the padded context, always valid).
+  static Tensor padding_mask(const std::vector<int64_t>& prefix_len, int64_t pmax, int64_t queries, int64_t extra = 0);
   const ActionHeadConfig& config() const { return cfg_; }
 
  private:
@@ -48,6 +56,7 @@ class ActionHead : public Module {
 
  public:
   Linear in_proj;
+  std::unique_ptr<Linear> state_proj;  // state_dim -> d_head, when state_dim > 0
   Tensor queries;  // (Q, d_head)
   std::vector<std::unique_ptr<EncoderLayer>> layers;
   MlpResNet out;

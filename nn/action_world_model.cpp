@@ -79,7 +79,12 @@ ActionWorldModelLosses ActionWorldModel::forward(const ActionWorldModelBatch& b,
                  b.actions.size(2) == cfg_.head.action_dim)
           << "action-world model: actions " << to_string(b.actions.shape()) << ", expected (B, K, D) = ("
           << B << ", " << cfg_.head.chunk << ", " << cfg_.head.action_dim << ")";
-      Tensor pred = action_head->forward(index_select(o.hidden, 0, idx), plen, drop_rng);
+      Tensor state;  // only a head with state_dim > 0 reads the state
+      if (cfg_.head.state_dim > 0) {
+        RYNN_CHECK(b.state.defined()) << "action-world model: the head takes the state, but the batch has none";
+        state = index_select(b.state, 0, idx);
+      }
+      Tensor pred = action_head->forward(index_select(o.hidden, 0, idx), plen, drop_rng, state);
       L.l1 = l1_loss(pred, index_select(b.actions, 0, idx));
       L.total = add(L.total, scale(L.l1, cfg_.alpha));
     }
@@ -88,10 +93,10 @@ ActionWorldModelLosses ActionWorldModel::forward(const ActionWorldModelBatch& b,
 }
 
 Tensor ActionWorldModel::predict_actions(const Tensor& ids, const Tensor& mask, const std::vector<int64_t>& prefix_len,
-                                         Rng& rng) const {
+                                         Rng& rng, const Tensor& state) const {
   RYNN_CHECK(action_head) << "predict_actions: this model has no action head (use_head = false)";
   DecoderOutput o = decoder.forward(ids, mask, Tensor(), false);
-  return action_head->forward(o.hidden, prefix_len, rng);
+  return action_head->forward(o.hidden, prefix_len, rng, state);
 }
 
 }  // namespace rynn::nn

@@ -31,6 +31,7 @@ struct ActionWorldModelBatch {
   Tensor positions;  // I64 (B, T) or undefined (0..T-1)
   std::vector<int64_t> prefix_len;  // per sample: context length for the head; 0 = no continuous target (WM)
   Tensor actions;    // F32 (B, K, D) continuous targets in normalised space (rows with prefix_len 0 ignored)
+  Tensor state;      // F32 (B, S) normalised state; read only by a head with state_dim > 0 (may be undefined else)
 };
 
 struct ActionWorldModelLosses {
@@ -42,8 +43,10 @@ class ActionWorldModel : public Module {
  public:
   ActionWorldModel(const ActionWorldModelConfig& cfg, Rng& rng);
   ActionWorldModelLosses forward(const ActionWorldModelBatch& batch, Rng& drop_rng) const;
-  // Continuous chunk (B, K, D) for prompts whose context is the whole of `ids` (B, T) under `mask`.
-  Tensor predict_actions(const Tensor& ids, const Tensor& mask, const std::vector<int64_t>& prefix_len, Rng& rng) const;
+  // Continuous chunk (B, K, D) for prompts whose context is the whole of `ids` (B, T) under `mask`; state (B, S)
+  // exactly when the head has state_dim > 0.
+  Tensor predict_actions(const Tensor& ids, const Tensor& mask, const std::vector<int64_t>& prefix_len, Rng& rng,
+                         const Tensor& state = Tensor()) const;
   const ActionWorldModelConfig& config() const { return cfg_; }
 
  private:

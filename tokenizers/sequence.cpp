@@ -130,6 +130,7 @@ Sample SequenceBuilder::build_vla(const VlaInput& in) const {
       throw_error("VLA sample: state has ", in.state.size(), " values, the state statistics have ",
                   state_bins_->dim());
     std::vector<int32_t> bins = state_bins_->encode(in.state.data());
+    s.state = state_bins_->normalised(in.state.data());
     w.begin();
     w.push(vocab_.special(Special::kStateStart), LossKind::kNone);
     for (int32_t b : bins) w.push(vocab_.state_bin(b), LossKind::kNone);

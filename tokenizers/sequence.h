@@ -63,6 +63,7 @@ struct Sample {
   int32_t prefix_len = 0;
   int32_t chunk = 0, action_dim = 0;  // shape of action_target
   std::vector<float> action_target;   // (chunk, action_dim)
+  std::vector<float> state;           // VLA with the state block: (S) clipped normalised state, else empty
   int32_t size() const { return int32_t(ids.size()); }
 };
 

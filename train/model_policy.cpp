@@ -77,7 +77,10 @@ std::vector<std::vector<float>> ModelPolicy::predict_chunk(const sim::Observatio
   } else {
     Tensor mask = Tensor::from_u8(tok::causal_mask((int32_t)P), {1, P, P});
     Rng rng(0);
-    Tensor a = run_.model->predict_actions(tid, mask, {P}, rng).contiguous();  // (1, K, D) normalised
+    Tensor state;  // (1, S) for a head that takes the state (model.head_state)
+    if (run_.model->config().head.state_dim > 0)
+      state = Tensor::from(s.state, {1, (int64_t)s.state.size()});
+    Tensor a = run_.model->predict_actions(tid, mask, {P}, rng, state).contiguous();  // (1, K, D) normalised
     const float* p = a.data();
     for (int k = 0; k < K; ++k) {
       std::vector<float> v(D);

@@ -69,6 +69,9 @@ void ModelConfig::visit(ConfigVisitor& v) {
            "initial token embeddings: random, or structured (image codes from the VQ codebook, state/action bins "
            "from smooth features of the bin value; train/embed_init.h)");
   v.field("dropout", dropout, "decoder dropout", unit_interval());
+  v.field("head_state", head_state,
+          "the Action Transformer also gets the normalised robot state as one context token (not in the paper; "
+          "needs sequence.state)");
 }
 
 void OptimConfig::visit(ConfigVisitor& v) {
@@ -131,6 +134,7 @@ void RunConfig::validate(const std::string& where) const {
     throw_error(where, ": model.heads ", model.heads, " must divide model.d_model ", model.d_model);
   if (model.head_d % model.head_heads != 0)
     throw_error(where, ": model.head_heads must divide model.head_d");
+  if (model.head_state && !sequence.state) throw_error(where, ": model.head_state needs sequence.state: true");
   if (name.empty() || name.find('/') != std::string::npos) throw_error(where, ": name must be a non-empty file name");
 }
 

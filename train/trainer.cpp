@@ -28,7 +28,7 @@ namespace rynn::train {
 
 namespace fs = std::filesystem;
 
-nn::ActionWorldModelConfig model_config(const RunConfig& cfg, const tok::Vocab& vocab, int action_dim) {
+nn::ActionWorldModelConfig model_config(const RunConfig& cfg, const tok::Vocab& vocab, int action_dim, int state_dim) {
   nn::ActionWorldModelConfig m;
   m.decoder.vocab = vocab.size();
   m.decoder.d_model = cfg.model.d_model;
@@ -45,6 +45,7 @@ nn::ActionWorldModelConfig model_config(const RunConfig& cfg, const tok::Vocab& 
   m.head.action_dim = action_dim;
   m.head.query_per_scalar = cfg.model.head_queries == "per_scalar";
   m.head.mlp_hidden = cfg.model.head_d;
+  m.head.state_dim = cfg.model.head_state ? state_dim : 0;
   m.use_head = true;
   m.alpha = (float)cfg.model.alpha;
   m.z_loss = (float)cfg.model.z_loss;
@@ -151,7 +152,7 @@ TrainResult run_training(const RunConfig& cfg, const TrainOptions& opt) {
 
   // Model and optimizer.
   Rng init_rng((uint64_t)cfg.train.seed);
-  const nn::ActionWorldModelConfig mcfg = model_config(cfg, *tok.vocab, action_dim);
+  const nn::ActionWorldModelConfig mcfg = model_config(cfg, *tok.vocab, action_dim, train_eps[0].state_dim);
   nn::ActionWorldModel model(mcfg, init_rng);
   if (cfg.model.embed_init == "structured")  // (a resumed run overwrites it with the checkpoint below)
     init_structured_embeddings(model.decoder.model.embed_tokens.weight, *tok.vocab, tok.image.get(),
@@ -343,6 +344,7 @@ nn::ActionWorldModelBatch model_batch(const data::Batch& b) {
   mb.loss_kind = b.loss_kind;
   mb.mask = b.mask;
   mb.actions = b.action_target;
+  mb.state = b.state;
   for (int64_t i = 0; i < b.B; ++i) mb.prefix_len.push_back(b.is_vla[i] ? b.prefix_len[i] : 0);
   return mb;
 }
@@ -385,7 +387,7 @@ LoadedRun load_run(const std::string& run_dir) {
   r.step = c.step;
   r.tok = TokenizerSet::load(r.cfg, (fs::path(run_dir) / "tokenizer").string(), image_tokenizer_for(r.cfg, nullptr));
   Rng rng(0);
-  r.model = std::make_unique<nn::ActionWorldModel>(model_config(r.cfg, *r.tok.vocab, r.tok.action_bins->dim()), rng);
+  r.model = std::make_unique<nn::ActionWorldModel>(model_config(r.cfg, *r.tok.vocab, r.tok.action_bins->dim(), r.tok.state_bins ? r.tok.state_bins->dim() : 0), rng);
   r.model->load_state_dict(c.weights, true, *ck);
   r.model->eval();
   if (fs::exists(fs::path(run_dir) / "split.json")) {

@@ -44,7 +44,8 @@ struct LoadedRun {
 LoadedRun load_run(const std::string& run_dir);
 
 // The model of a config, sized for a vocabulary and action dimension.
-nn::ActionWorldModelConfig model_config(const RunConfig& cfg, const tok::Vocab& vocab, int action_dim);
+// state_dim: the episodes' state size (used by the head when model.head_state).
+nn::ActionWorldModelConfig model_config(const RunConfig& cfg, const tok::Vocab& vocab, int action_dim, int state_dim);
 // The image tokenizer of a config: loads vq.dir, training it first when it is missing.
 std::shared_ptr<const tok::ImageTokenizer> image_tokenizer_for(const RunConfig& cfg, const std::vector<data::Episode>* eps);
 std::string vq_dir(const RunConfig& cfg);

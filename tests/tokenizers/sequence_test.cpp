@@ -90,6 +90,13 @@ TEST(Sequence, VlaLayoutByHand) {
   EXPECT_NEAR(s.action_target[0], -1.0, 1e-6);
   EXPECT_NEAR(s.action_target[3], 0.5, 1e-6);
   EXPECT_NEAR(s.action_target[12], 1.0, 1e-6);
+  // The normalised state for a head that takes it (model.head_state): its bins above are 0, 127, 254, ...
+  const auto in = vla_input(2);
+  ASSERT_EQ(s.state.size(), 8u);
+  EXPECT_EQ(s.state, fx.state.normalised(in.state.data()));
+  EXPECT_NEAR(s.state[0], -1.0, 1e-6);
+  EXPECT_NEAR(s.state[2], 1.0, 1e-6);
+  EXPECT_NEAR(s.state[1], 0.0, 1e-2);
   auto j = sample_layout_json(s, fx.vocab);
   EXPECT_EQ(j["segments"][7]["ids"], "act_start .. act_end");
   EXPECT_EQ(j["supervised"], 19);

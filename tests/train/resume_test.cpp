@@ -156,3 +156,42 @@ TEST(EvalCli, RunDirectoryWithoutCheckpointsIsOneClearError) {
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;  // one line
   EXPECT_FALSE(fs::exists(run / "report.json"));
 }
+
+// The tensor names in a checkpoint's model.safetensors (its JSON header).
+static std::string weight_names(const fs::path& run) {
+  fs::path last;
+  for (const auto& e : fs::directory_iterator(run / "checkpoints")) last = std::max(last, e.path());
+  std::ifstream f(last / "model.safetensors", std::ios::binary);
+  uint64_t n = 0;
+  f.read(reinterpret_cast<char*>(&n), 8);
+  std::string header(n, '\0');
+  f.read(header.data(), (std::streamsize)n);
+  return header;
+}
+
+// model.head_state: the Action Transformer gets the normalised state as a token. A run trains with it, its
+// checkpoint holds action_head.state_proj, and rynn eval acts with it (the policy passes the state: a head that
+// takes the state and gets none is an error). Without sequence.state it is one config error.
+TEST(TrainCli, HeadStateRunTrainsAndActs) {
+  ASSERT_TRUE(fs::exists(work() / "runs" / "straight" / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
+  const std::string cfg = src() + "/configs/tiny.yaml";
+  ASSERT_EQ(sh(bin() + " train " + cfg + common() + " name=head_state model.head_state=true train.steps=4 train.ckpt_every=4"), 0);
+  fs::path run = work() / "runs" / "head_state";
+  EXPECT_NE(weight_names(run).find("action_head.state_proj.weight"), std::string::npos);
+  EXPECT_EQ(weight_names(work() / "runs" / "straight").find("state_proj"), std::string::npos);
+  fs::path out = work() / "eval_head_state";
+  ASSERT_EQ(sh(bin() + " eval " + run.string() + " --policy-only --tasks 0 --trials 1 --videos 0 --threads 1 --open-loop 1 --out " +
+               out.string()),
+            0);
+  auto j = nlohmann::json::parse(std::ifstream(out / "report.json"));
+  EXPECT_GT(j.at("open_loop_l1").get<double>(), 0.0);
+  EXPECT_TRUE(j.at("success_rate").is_number());  // the closed loop ran too
+
+  std::string err_file = (work() / "err_head_state.txt").string();
+  int rc = std::system((bin() + " train " + cfg + common() + " name=head_state_bad model.head_state=true sequence.state=false 2> " +
+                        err_file).c_str());
+  EXPECT_NE(rc, 0);
+  std::ifstream in(err_file);
+  std::string err((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(err.find("model.head_state needs sequence.state"), std::string::npos) << err;
+}
