@@ -82,9 +82,8 @@ int run(const std::vector<std::string>& argv) {
   if (n_open_loop < 0) throw_error("rynn eval: --open-loop must be >= 0 (0: skip), got ", n_open_loop);
   if (!a.has("--wm-only") && n_open_loop > 0) {
     // Open-loop action error on held-out and on training episodes (the same number of each).
-    const int64_t n = n_open_loop;
-    auto first_n = [n](const std::vector<int64_t>& v) {
-      return std::vector<int64_t>(v.begin(), v.begin() + std::min<int64_t>(n, (int64_t)v.size()));
+    auto first_n = [n_open_loop](const std::vector<int64_t>& v) {
+      return std::vector<int64_t>(v.begin(), v.begin() + std::min<int64_t>(n_open_loop, (int64_t)v.size()));
     };
     set_num_threads(0);
     nlohmann::json ol;

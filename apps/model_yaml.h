@@ -75,7 +75,7 @@ inline ModelSpec read_model_spec(const std::string& file, const std::vector<std:
   auto& v = m.v;
   r.check_keys("model", {"d_model", "layers", "heads", "ffn", "vocab", "head_dim", "rms_eps", "rope_theta", "qk_norm",
                          "head", "alpha", "image_weight", "z_loss", "dropout", "head_d", "head_layers", "head_heads",
-                         "head_ffn", "head_dropout", "head_queries", "head_mlp_hidden", "head_mlp_blocks", "embed_init",
+                         "head_ffn", "head_dropout", "head_queries", "head_mlp_hidden", "head_mlp_blocks", "embed_init", "head_state",
                          "action_dim", "state_dim", "text_tokens", "wm_text_tokens", "param_bytes", "act_bytes"});
 
   d.d_model = r.pos("model", "d_model", 256);
@@ -100,6 +100,7 @@ inline ModelSpec read_model_spec(const std::string& file, const std::vector<std:
   h.query_per_scalar = q == "per_scalar";
   h.chunk = r.pos("sequence", "chunk", 5);
   h.action_dim = r.pos("model", "action_dim", 7);
+  h.state_dim = r.get<bool>("model", "head_state", false) ? r.pos("model", "state_dim", 8) : 0;  // state_proj
 
   v.resolution = r.pos("data", "image_size", 64);
   v.channels = r.pos("vq", "channels", 64);

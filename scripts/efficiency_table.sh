@@ -33,32 +33,31 @@ hz() { printf '%.2f' "$1"; }
 echo "| index | action type | action chunking | wrist camera | history length | Hz, K = 5 | Hz, K = 10 |"
 echo "|---|---|---|---|---|---|---|"
 i=0
+declare -A cont seq  # "wrist history" -> "Hz at K 5 | Hz at K 10"
+settings=("false 1" "false 2" "true 2")
 # Discrete rows: without chunking one action per inference (K = 1); with chunking all K blocks in parallel
 # under the action mask (KV cache), as the paper's model decodes them.
-for setting in "false 1" "false 2" "true 2"; do
-  set -- $setting
-  wrist=$1 hist=$2
+for setting in "${settings[@]}"; do
+  read -r wrist hist <<< "$setting"
   one=$(bench 1 "$wrist" "$hist")
   k5=$(bench 5 "$wrist" "$hist")
   k10=$(bench 10 "$wrist" "$hist")
   w=$([ "$wrist" = true ] && echo yes || echo no)
   i=$((i + 1)); echo "| $i | discrete | no | $w | $((hist - 1)) | $(hz "$(field "$one" discrete_parallel_hz)") | $(hz "$(field "$one" discrete_parallel_hz)") |"
   i=$((i + 1)); echo "| $i | discrete | yes | $w | $((hist - 1)) | $(hz "$(field "$k5" discrete_parallel_hz)") | $(hz "$(field "$k10" discrete_parallel_hz)") |"
-  eval "cont_${wrist}_${hist}=\"\$(hz \$(field \"\$k5\" continuous_hz)) | \$(hz \$(field \"\$k10\" continuous_hz))\""
-  eval "seq_${wrist}_${hist}=\"\$(hz \$(field \"\$k5\" discrete_block_by_block_hz)) | \$(hz \$(field \"\$k10\" discrete_block_by_block_hz))\""
+  cont[$setting]="$(hz "$(field "$k5" continuous_hz)") | $(hz "$(field "$k10" continuous_hz)")"
+  seq[$setting]="$(hz "$(field "$k5" discrete_block_by_block_hz)") | $(hz "$(field "$k10" discrete_block_by_block_hz)")"
 done
-for setting in "false 1" "false 2" "true 2"; do
-  set -- $setting
-  w=$([ "$1" = true ] && echo yes || echo no)
-  v="cont_${1}_${2}"
-  i=$((i + 1)); echo "| $i | continuous | yes | $w | $(($2 - 1)) | ${!v} |"
+for setting in "${settings[@]}"; do
+  read -r wrist hist <<< "$setting"
+  w=$([ "$wrist" = true ] && echo yes || echo no)
+  i=$((i + 1)); echo "| $i | continuous | yes | $w | $((hist - 1)) | ${cont[$setting]} |"
 done
 echo
 echo "Discrete chunks decoded block by block instead (causal decoding of the same K blocks), Hz at K = 5 | 10:"
-for setting in "false 1" "false 2" "true 2"; do
-  set -- $setting
-  v="seq_${1}_${2}"
-  echo "- wrist $1, history $(($2 - 1)): ${!v}"
+for setting in "${settings[@]}"; do
+  read -r wrist hist <<< "$setting"
+  echo "- wrist $wrist, history $((hist - 1)): ${seq[$setting]}"
 done
 echo
 echo "rynn bench infer, $threads thread(s), median of $reps; $(date -u +%Y-%m-%d)"
