@@ -1,11 +1,13 @@
 #pragma once
 // YAML -> model config structs for the `model info` and `bench infer` commands (schema: docs/model.md).
-// Reads model:, sequence:, vq:, data.image_size and train.batch; unknown keys under model: are errors.
+// Reads model:, sequence:, vq:, data.image_size and train.batch; unknown keys under model: are errors (the known
+// ones are train::ModelConfig's, from its visit function, and this schema's own).
 // Defaults are those of train/run_config.h (the small tier) where that file has the key. The file may inherit
 // (`base: other.yaml`) and take `key.sub=value` overrides, as `rynn train` does (train/config_io.h).
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <set>
 #include <string>
@@ -16,6 +18,7 @@
 #include "nn/decoder_config.h"
 #include "nn/vq/vqgan_config.h"
 #include "train/config_io.h"
+#include "train/run_config.h"
 
 namespace rynn::app {
 
@@ -55,6 +58,26 @@ struct Reader {
   }
 };
 
+// The keys of train::ModelConfig, read from its visit function.
+inline std::set<std::string> run_model_keys() {
+  struct Keys : rynn::train::ConfigVisitor {
+    std::set<std::string> k;
+    void field(const char* key, bool&, const char*) override { k.insert(key); }
+    void field(const char* key, int64_t&, const char*, rynn::train::Range) override { k.insert(key); }
+    void field(const char* key, int32_t&, const char*, rynn::train::Range) override { k.insert(key); }
+    void field(const char* key, double&, const char*, rynn::train::Range) override { k.insert(key); }
+    void field(const char* key, float&, const char*, rynn::train::Range) override { k.insert(key); }
+    void field(const char* key, std::string&, const char*) override { k.insert(key); }
+    void choice(const char* key, std::string&, const std::vector<std::string>&, const char*) override { k.insert(key); }
+    void field(const char* key, std::vector<int64_t>&, const char*) override { k.insert(key); }
+    void field(const char* key, std::vector<std::string>&, const char*) override { k.insert(key); }
+    void section(const char* key, const char*, const std::function<void(ConfigVisitor&)>&) override { k.insert(key); }
+  } keys;
+  rynn::train::ModelConfig m;
+  m.visit(keys);
+  return keys.k;
+}
+
 // Everything `model info` and `bench infer` need from a config.
 struct ModelSpec {
   rynn::nn::DecoderConfig d;
@@ -73,10 +96,11 @@ inline ModelSpec read_model_spec(const std::string& file, const std::vector<std:
   auto& d = m.d;
   auto& h = m.h;
   auto& v = m.v;
-  r.check_keys("model", {"d_model", "layers", "heads", "ffn", "vocab", "head_dim", "rms_eps", "rope_theta", "qk_norm",
-                         "head", "alpha", "image_weight", "z_loss", "dropout", "head_d", "head_layers", "head_heads",
-                         "head_ffn", "head_dropout", "head_queries", "head_mlp_hidden", "head_mlp_blocks", "embed_init", "head_state",
-                         "action_dim", "state_dim", "text_tokens", "wm_text_tokens", "param_bytes", "act_bytes"});
+  // Every key `rynn train` reads (so a run's config.yaml is always accepted), plus the schema's own.
+  std::set<std::string> known = run_model_keys();
+  known.insert({"vocab", "head_dim", "rms_eps", "rope_theta", "qk_norm", "head_mlp_hidden", "head_mlp_blocks",
+                "action_dim", "state_dim", "text_tokens", "wm_text_tokens", "param_bytes", "act_bytes"});
+  r.check_keys("model", known);
 
   d.d_model = r.pos("model", "d_model", 256);
   d.layers = r.pos("model", "layers", 6);

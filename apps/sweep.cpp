@@ -187,9 +187,10 @@ RYNN_COMMAND("sweep", "train, evaluate and tabulate an ablation grid of run conf
              "(after the file's overrides:); a key the sweep varies cannot be set this way.\n"
              "--dry-run lists the runs and their state (new, partial, trained, evaluated, stale) as JSON, doing nothing.\n"
              "--no-eval trains only. Runs go one after another; under `mpirun -np R rynn sweep ...` they are spread\n"
-             "over the ranks (rank 0 first trains one run per distinct data set so first-use data is made once,\n"
-             "then rank r takes every R-th remaining run; every run is a single-process child); rank 0 writes the\n"
-             "table. The run directories must be on a file system all ranks see.",
+             "over the ranks (rank 0 first trains one run per distinct data set not yet on disk, so first-use data is\n"
+             "made once, then rank r takes every R-th remaining run; every run is a single-process child); rank 0\n"
+             "writes the table. The run directories must be on a file system all ranks see. On one 2-core machine,\n"
+             "`mpirun -np 2 rynn sweep ... train.threads=1` trains ~1.5x the steps per second of one run at a time.",
              run);
 
 }  // namespace

@@ -1,7 +1,9 @@
 #include "train/distributed.h"
 
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <thread>
 
 #include "core/check.h"
 
@@ -69,9 +71,19 @@ void Distributed::allreduce_sum(std::vector<Tensor>& grads) const {
   (void)grads;
 }
 
+// MPI_Barrier busy-polls in Open MPI: a rank that waits there (a sweep rank whose runs are done, ranks waiting for
+// rank 0 to make first-use data) would hold a core at 100% and slow the ranks still working. Test and sleep instead.
 void Distributed::barrier() const {
 #ifdef RYNN_HAVE_MPI
-  if (mpi_ && world_ > 1) MPI_Barrier(MPI_COMM_WORLD);
+  if (!mpi_ || world_ <= 1) return;
+  MPI_Request req;
+  MPI_Ibarrier(MPI_COMM_WORLD, &req);
+  int done = 0;
+  for (int polls = 0;; ++polls) {
+    MPI_Test(&req, &done, MPI_STATUS_IGNORE);
+    if (done) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(polls < 100 ? 1 : 20));
+  }
 #endif
 }
 

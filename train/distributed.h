@@ -18,7 +18,7 @@ class Distributed {
   // In-place sums over ranks.
   void allreduce_sum(std::vector<double>& v) const;
   void allreduce_sum(std::vector<Tensor>& grads) const;  // f32 contiguous tensors, one packed buffer
-  void barrier() const;
+  void barrier() const;  // waits sleeping, not spinning
   ~Distributed();
 
  private:

@@ -16,6 +16,7 @@
 #include "core/text_file.h"
 #include "core/safetensors.h"
 #include "train/checkpoint.h"
+#include "train/dataset.h"
 #include "train/trainer.h"
 
 namespace rynn::train {
@@ -413,7 +414,11 @@ std::vector<RunOutcome> run_sweep(const SweepSpec& spec, const std::vector<size_
   return out;
 }
 
-SweepSchedule schedule_sweep(const SweepSpec& spec, int world) {
+bool first_use_made(const RunConfig& cfg) {
+  return dataset_present(cfg.data.path) && fs::exists(fs::path(vq_dir(cfg)) / "vq.json");
+}
+
+SweepSchedule schedule_sweep(const SweepSpec& spec, int world, const std::function<bool(const RunConfig&)>& made) {
   RYNN_CHECK(world >= 1) << "schedule_sweep: world " << world;
   SweepSchedule s;
   s.per_rank.resize(world);
@@ -421,7 +426,7 @@ SweepSchedule schedule_sweep(const SweepSpec& spec, int world) {
   std::set<std::string> seen;
   for (size_t i = 0; i < spec.runs.size(); ++i) {
     const RunConfig& c = spec.runs[i].cfg;
-    if (world > 1 && seen.insert(c.data.path + "\n" + vq_dir(c)).second)
+    if (world > 1 && seen.insert(c.data.path + "\n" + vq_dir(c)).second && !made(c))
       s.first.push_back(i);
     else
       rest.push_back(i);

@@ -99,13 +99,17 @@ std::vector<RunOutcome> run_sweep(const SweepSpec& spec, const std::vector<size_
                                   const SweepOptions& opt);
 
 // Splits the runs over `world` ranks. With one rank: every run, in order. With more: `first` (run by rank 0 before
-// the others start) holds the first run of each distinct data set / image tokenizer, so that making them on first
-// use never races; the rest go round-robin, rank r taking rest[r], rest[r + world], ...
+// the others start) holds the first run of each distinct data set / image tokenizer that `made` says is not there
+// yet, so that making them on first use never races; the rest go round-robin, rank r taking rest[r],
+// rest[r + world], ... When every data set and tokenizer is already made, all ranks start at once.
 struct SweepSchedule {
   std::vector<size_t> first;
   std::vector<std::vector<size_t>> per_rank;
 };
-SweepSchedule schedule_sweep(const SweepSpec& spec, int world);
+// True when the run's data set (data.path) and image tokenizer (vq_dir) both exist on disk.
+bool first_use_made(const RunConfig& cfg);
+SweepSchedule schedule_sweep(const SweepSpec& spec, int world,
+                             const std::function<bool(const RunConfig&)>& made = first_use_made);
 
 // The table: one row per run, columns run, the override keys, status, then metric_columns().
 const std::vector<std::string>& metric_columns();

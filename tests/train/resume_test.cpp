@@ -187,6 +187,17 @@ TEST(TrainCli, HeadStateRunTrainsAndActs) {
   EXPECT_GT(j.at("open_loop_l1").get<double>(), 0.0);
   EXPECT_TRUE(j.at("success_rate").is_number());  // the closed loop ran too
 
+  // `rynn model info` reads a run's config.yaml (every key rynn train writes) and counts state_proj:
+  // S * head_d + head_d = (8 + 1) * 32 more head parameters than the plain run (both tiny).
+  auto head_params = [&](const fs::path& r) {
+    fs::path o = work() / ("info_" + r.filename().string() + ".json");
+    EXPECT_EQ(std::system((bin() + " model info " + (r / "config.yaml").string() + " model.vocab=1000 > " + o.string() +
+                           " 2> /dev/null").c_str()),
+              0);
+    return nlohmann::json::parse(std::ifstream(o)).at("params").at("action_head").get<int64_t>();
+  };
+  EXPECT_EQ(head_params(run) - head_params(work() / "runs" / "straight"), (8 + 1) * 32);
+
   std::string err_file = (work() / "err_head_state.txt").string();
   int rc = std::system((bin() + " train " + cfg + common() + " name=head_state_bad model.head_state=true sequence.state=false 2> " +
                         err_file).c_str());

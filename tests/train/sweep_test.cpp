@@ -142,16 +142,36 @@ TEST(Sweep, BadSweepFilesGiveOneClearError) {
   EXPECT_NE(e.find("bad11.yaml:1: base: cannot open"), std::string::npos) << e;
 }
 
-TEST(Sweep, ScheduleSpreadsRunsOverRanksAfterOneRunPerDataSet) {
+TEST(Sweep, ScheduleSpreadsRunsOverRanksAfterOneRunPerMissingDataSet) {
   std::string f = sweep_file("sched", "grid:\n  sequence.chunk: [1, 2, 3, 4, 5]\n");
   SweepSpec s = load_sweep(f);
   auto one = schedule_sweep(s, 1);
   EXPECT_TRUE(one.first.empty());
   EXPECT_EQ(one.per_rank[0], (std::vector<size_t>{0, 1, 2, 3, 4}));
-  auto two = schedule_sweep(s, 2);
+  auto missing = [](const RunConfig&) { return false; };
+  auto two = schedule_sweep(s, 2, missing);
   EXPECT_EQ(two.first, (std::vector<size_t>{0}));
   EXPECT_EQ(two.per_rank[0], (std::vector<size_t>{1, 3}));
   EXPECT_EQ(two.per_rank[1], (std::vector<size_t>{2, 4}));
+  // Data set and tokenizer already made: nothing to make first, both ranks start at once.
+  auto made = schedule_sweep(s, 2, [](const RunConfig&) { return true; });
+  EXPECT_TRUE(made.first.empty());
+  EXPECT_EQ(made.per_rank[0], (std::vector<size_t>{0, 2, 4}));
+  EXPECT_EQ(made.per_rank[1], (std::vector<size_t>{1, 3}));
+  // The default asks the disk: a data set (here a LeRobot meta/info.json) and the tokenizer's vq.json.
+  fs::path data = work() / "sched_data", vq = work() / "sched_vq";
+  fs::remove_all(data);
+  fs::remove_all(vq);
+  for (auto& r : s.runs) r.cfg.data.path = data.string(), r.cfg.vq.dir = vq.string();
+  EXPECT_FALSE(first_use_made(s.runs[0].cfg));
+  EXPECT_EQ(schedule_sweep(s, 2).first, (std::vector<size_t>{0}));
+  fs::create_directories(data / "meta");
+  std::ofstream(data / "meta" / "info.json") << "{}";
+  EXPECT_FALSE(first_use_made(s.runs[0].cfg)) << "no tokenizer yet";
+  fs::create_directories(vq);
+  std::ofstream(vq / "vq.json") << "{}";
+  EXPECT_TRUE(first_use_made(s.runs[0].cfg));
+  EXPECT_TRUE(schedule_sweep(s, 2).first.empty());
 }
 
 // Fake steps: "training" writes what a finished run leaves (config.yaml, a complete checkpoint, metrics.jsonl),
