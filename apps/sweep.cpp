@@ -49,6 +49,8 @@ std::string last_error_line(const std::string& log) {
 // Runs `rynn <args...>` (this executable) with stdout and stderr appended to `log`. Under mpirun the child must not
 // join the MPI job (it is a whole single-process run), so the launcher's variables are left out of its environment.
 StepResult run_child(const std::vector<std::string>& args, const std::string& log) {
+  // Spawned through /proc/self/exe, the child runs this very executable even when the file was rebuilt (replaced)
+  // while the sweep ran: its path then reads "... (deleted)" and no longer names it. `exe` is only argv[0].
   std::string exe = fs::read_symlink("/proc/self/exe").string();
   int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
   if (fd < 0) return {false, log + ": cannot open (" + std::strerror(errno) + ")"};
@@ -76,7 +78,7 @@ StepResult run_child(const std::vector<std::string>& args, const std::string& lo
   posix_spawn_file_actions_adddup2(&fa, fd, 2);
   posix_spawn_file_actions_addclose(&fa, fd);
   pid_t pid = 0;
-  int err = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), envp.data());
+  int err = posix_spawn(&pid, "/proc/self/exe", &fa, nullptr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&fa);
   ::close(fd);
   if (err != 0) return {false, "cannot start " + exe + ": " + std::strerror(err)};

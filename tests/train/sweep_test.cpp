@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +26,16 @@ static fs::path work() {
   static fs::path d = fs::temp_directory_path() / ("rynn_sweep_" + std::to_string(::getpid()));
   fs::create_directories(d);
   return d;
+}
+static std::string capture(const std::string& cmd) {  // stdout, trailing newline dropped
+  std::string out;
+  if (FILE* f = popen(cmd.c_str(), "r")) {
+    char buf[4096];
+    for (size_t n; (n = fread(buf, 1, sizeof buf, f)) > 0;) out.append(buf, n);
+    pclose(f);
+  }
+  while (!out.empty() && out.back() == '\n') out.pop_back();
+  return out;
 }
 static std::string slurp(const fs::path& p) {
   std::ifstream in(p);
@@ -348,4 +359,31 @@ TEST(SweepCli, FailedRunDoesNotStopTheOthers) {
   EXPECT_EQ(csv[1][3].rfind("failed: train: error: ", 0), 0u) << csv[1][3];
   EXPECT_EQ(csv[2][3], "trained");
   EXPECT_FALSE(csv[2][csv[0].size() - 4].empty());  // final_loss of the run that trained
+}
+
+// A sweep outlives a rebuild of its executable: the children are started from the running image
+// (/proc/self/exe), not from the path, which after `make` names a new file or, as here, none.
+TEST(SweepCli, ExecutableReplacedMidSweepStillStartsEveryRun) {
+  ASSERT_TRUE(fs::exists(work() / "data")) << "run SweepCli.TinySmokeTrainsEvaluatesTabulatesThenSkips first";
+  fs::path copy = work() / "rynn_copy";
+  std::string which = bin();
+  if (which.find('/') == std::string::npos) which = capture("command -v " + which);
+  fs::copy_file(which, copy, fs::copy_options::overwrite_existing);
+  fs::path f = work() / "replaced.yaml";
+  std::ofstream(f) << "base: " << src() << "/configs/tiny.yaml\nname: replaced\nruns:\n"
+                   << "  - {name: a, overrides: {train.seed: 1}}\n  - {name: b, overrides: {train.seed: 2}}\n";
+  fs::path runs = work() / "runs_replaced";
+  fs::remove_all(runs);
+  const std::string err = (work() / "replaced_err.txt").string();
+  // Delete the copy as soon as the first run's log exists, i.e. before the second run is started.
+  std::string cmd = "sh -c '" + copy.string() + " sweep " + f.string() + " out_dir=" + runs.string() + " data.path=" +
+                    (work() / "data").string() + " train.steps=2 train.ckpt_every=2 train.threads=1 --no-eval > /dev/null 2> " +
+                    err + " & pid=$!; while [ ! -e " + (runs / "replaced" / "replaced-a" / "train.log").string() +
+                    " ]; do sleep 0.02; done; rm " + copy.string() + "; wait $pid'";
+  int rc = std::system(cmd.c_str());
+  EXPECT_FALSE(fs::exists(copy));
+  EXPECT_EQ(rc, 0) << slurp(err);
+  std::string e = slurp(err);
+  EXPECT_NE(e.find("replaced-a: trained in"), std::string::npos) << e;
+  EXPECT_NE(e.find("replaced-b: trained in"), std::string::npos) << e;
 }
