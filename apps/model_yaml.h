@@ -7,7 +7,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <functional>
 #include <map>
 #include <set>
 #include <string>
@@ -58,26 +57,6 @@ struct Reader {
   }
 };
 
-// The keys of train::ModelConfig, read from its visit function.
-inline std::set<std::string> run_model_keys() {
-  struct Keys : rynn::train::ConfigVisitor {
-    std::set<std::string> k;
-    void field(const char* key, bool&, const char*) override { k.insert(key); }
-    void field(const char* key, int64_t&, const char*, rynn::train::Range) override { k.insert(key); }
-    void field(const char* key, int32_t&, const char*, rynn::train::Range) override { k.insert(key); }
-    void field(const char* key, double&, const char*, rynn::train::Range) override { k.insert(key); }
-    void field(const char* key, float&, const char*, rynn::train::Range) override { k.insert(key); }
-    void field(const char* key, std::string&, const char*) override { k.insert(key); }
-    void choice(const char* key, std::string&, const std::vector<std::string>&, const char*) override { k.insert(key); }
-    void field(const char* key, std::vector<int64_t>&, const char*) override { k.insert(key); }
-    void field(const char* key, std::vector<std::string>&, const char*) override { k.insert(key); }
-    void section(const char* key, const char*, const std::function<void(ConfigVisitor&)>&) override { k.insert(key); }
-  } keys;
-  rynn::train::ModelConfig m;
-  m.visit(keys);
-  return keys.k;
-}
-
 // Everything `model info` and `bench infer` need from a config.
 struct ModelSpec {
   rynn::nn::DecoderConfig d;
@@ -97,7 +76,8 @@ inline ModelSpec read_model_spec(const std::string& file, const std::vector<std:
   auto& h = m.h;
   auto& v = m.v;
   // Every key `rynn train` reads (so a run's config.yaml is always accepted), plus the schema's own.
-  std::set<std::string> known = run_model_keys();
+  rynn::train::ModelConfig run_model;
+  std::set<std::string> known = rynn::train::config_keys([&](rynn::train::ConfigVisitor& v) { run_model.visit(v); });
   known.insert({"vocab", "head_dim", "rms_eps", "rope_theta", "qk_norm", "head_mlp_hidden", "head_mlp_blocks",
                 "action_dim", "state_dim", "text_tokens", "wm_text_tokens", "param_bytes", "act_bytes"});
   r.check_keys("model", known);

@@ -337,6 +337,24 @@ std::string write_config(const std::function<void(ConfigVisitor&)>& visit) {
   return std::string(e.c_str()) + "\n";
 }
 
+std::set<std::string> config_keys(const std::function<void(ConfigVisitor&)>& visit) {
+  struct Keys : ConfigVisitor {
+    std::set<std::string> k;
+    void field(const char* key, bool&, const char*) override { k.insert(key); }
+    void field(const char* key, int64_t&, const char*, Range) override { k.insert(key); }
+    void field(const char* key, int32_t&, const char*, Range) override { k.insert(key); }
+    void field(const char* key, double&, const char*, Range) override { k.insert(key); }
+    void field(const char* key, float&, const char*, Range) override { k.insert(key); }
+    void field(const char* key, std::string&, const char*) override { k.insert(key); }
+    void choice(const char* key, std::string&, const std::vector<std::string>&, const char*) override { k.insert(key); }
+    void field(const char* key, std::vector<int64_t>&, const char*) override { k.insert(key); }
+    void field(const char* key, std::vector<std::string>&, const char*) override { k.insert(key); }
+    void section(const char* key, const char*, const std::function<void(ConfigVisitor&)>&) override { k.insert(key); }
+  } keys;
+  visit(keys);
+  return keys.k;
+}
+
 std::string describe_config(const std::function<void(ConfigVisitor&)>& visit) {
   Describer d;
   visit(d);

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,9 @@ void read_config(const ConfigTree& tree, const std::function<void(ConfigVisitor&
 
 // The resolved config as YAML text (every field, defaults included).
 std::string write_config(const std::function<void(ConfigVisitor&)>& visit);
+
+// The keys a visit function names at its top level (a section counts as one key).
+std::set<std::string> config_keys(const std::function<void(ConfigVisitor&)>& visit);
 
 // Human-readable reference of every key: "section.key (type, default): help".
 std::string describe_config(const std::function<void(ConfigVisitor&)>& visit);

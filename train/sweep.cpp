@@ -415,7 +415,7 @@ std::vector<RunOutcome> run_sweep(const SweepSpec& spec, const std::vector<size_
 }
 
 bool first_use_made(const RunConfig& cfg) {
-  return dataset_present(cfg.data.path) && fs::exists(fs::path(vq_dir(cfg)) / "vq.json");
+  return dataset_present(cfg.data.path) && image_tokenizer_present(cfg);
 }
 
 SweepSchedule schedule_sweep(const SweepSpec& spec, int world, const std::function<bool(const RunConfig&)>& made) {

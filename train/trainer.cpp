@@ -357,9 +357,11 @@ std::string vq_dir(const RunConfig& cfg) {
   return (d.parent_path() / ("tokenizer_" + base + "_" + std::to_string(cfg.data.image_size))).string();
 }
 
+bool image_tokenizer_present(const RunConfig& cfg) { return fs::exists(fs::path(vq_dir(cfg)) / "vq.json"); }
+
 std::shared_ptr<const tok::ImageTokenizer> image_tokenizer_for(const RunConfig& cfg, const std::vector<data::Episode>* eps) {
   std::string dir = vq_dir(cfg);
-  if (!fs::exists(fs::path(dir) / "vq.json")) {
+  if (!image_tokenizer_present(cfg)) {
     if (!eps) throw_error(dir, ": no image tokenizer (run `rynn tokenizer train CONFIG` first)");
     Distributed& dist = Distributed::get();
     if (dist.is_root()) {

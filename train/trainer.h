@@ -49,6 +49,8 @@ nn::ActionWorldModelConfig model_config(const RunConfig& cfg, const tok::Vocab& 
 // The image tokenizer of a config: loads vq.dir, training it first when it is missing.
 std::shared_ptr<const tok::ImageTokenizer> image_tokenizer_for(const RunConfig& cfg, const std::vector<data::Episode>* eps);
 std::string vq_dir(const RunConfig& cfg);
+// True when vq_dir(cfg) holds a trained image tokenizer (image_tokenizer_for would load it, not train it).
+bool image_tokenizer_present(const RunConfig& cfg);
 // The sampler's batch as the model takes it (world-model samples have no action prefix: prefix_len 0).
 nn::ActionWorldModelBatch model_batch(const data::Batch& b);
 

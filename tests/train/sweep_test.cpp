@@ -7,7 +7,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -26,16 +25,6 @@ static fs::path work() {
   static fs::path d = fs::temp_directory_path() / ("rynn_sweep_" + std::to_string(::getpid()));
   fs::create_directories(d);
   return d;
-}
-static std::string capture(const std::string& cmd) {  // stdout, trailing newline dropped
-  std::string out;
-  if (FILE* f = popen(cmd.c_str(), "r")) {
-    char buf[4096];
-    for (size_t n; (n = fread(buf, 1, sizeof buf, f)) > 0;) out.append(buf, n);
-    pclose(f);
-  }
-  while (!out.empty() && out.back() == '\n') out.pop_back();
-  return out;
 }
 static std::string slurp(const fs::path& p) {
   std::ifstream in(p);
@@ -366,9 +355,7 @@ TEST(SweepCli, FailedRunDoesNotStopTheOthers) {
 TEST(SweepCli, ExecutableReplacedMidSweepStillStartsEveryRun) {
   ASSERT_TRUE(fs::exists(work() / "data")) << "run SweepCli.TinySmokeTrainsEvaluatesTabulatesThenSkips first";
   fs::path copy = work() / "rynn_copy";
-  std::string which = bin();
-  if (which.find('/') == std::string::npos) which = capture("command -v " + which);
-  fs::copy_file(which, copy, fs::copy_options::overwrite_existing);
+  ASSERT_EQ(std::system(("cp \"$(command -v " + bin() + ")\" " + copy.string()).c_str()), 0);
   fs::path f = work() / "replaced.yaml";
   std::ofstream(f) << "base: " << src() << "/configs/tiny.yaml\nname: replaced\nruns:\n"
                    << "  - {name: a, overrides: {train.seed: 1}}\n  - {name: b, overrides: {train.seed: 2}}\n";
