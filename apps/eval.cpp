@@ -93,7 +93,7 @@ int run(const std::vector<std::string>& argv) {
     } else {
       for (auto [name, ids] : {std::pair{"val", first_n(run.val_episodes)}, std::pair{"train", first_n(run.train_episodes)}}) {
         if (ids.empty()) continue;
-        ol[name] = train::open_loop_json(train::open_loop_actions(run, episodes(), ids, 5, {head, 0, a.has("--blind")}));
+        ol[name] = train::open_loop_json(train::open_loop_actions(run, episodes(), ids, train::kOpenLoopStride, {head, 0, a.has("--blind")}));
         ol[name]["episodes"] = ids;
       }
     }
@@ -181,7 +181,8 @@ RYNN_COMMAND("eval", "evaluate a trained run: success rate, world-model metrics,
              "bank, not published LPIPS/FVD). --blind blanks the instruction (the instruction-blind ablation).\n"
              "--videos N: rollout videos per task (world-model videos follow eval.videos); --threads: episodes in\n"
              "parallel (default 2). --open-loop N: action error of the predicted chunk against the recorded one on N\n"
-             "held-out and N training episodes (every 5th step; normalised L1 per dim, gripper sign agreement;\n"
+             "held-out and N training episodes (every " + std::to_string(rynn::train::kOpenLoopStride) +
+                 "th step; normalised L1 per dim, gripper sign agreement;\n"
              "0: skip), in report.json under meta.open_loop.\n"
              "Writes report.json, report.md, plots/ and videos/ into RUN_DIR (or --out).",
              run);

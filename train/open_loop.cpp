@@ -28,6 +28,7 @@ OpenLoopStats open_loop_error(const std::vector<data::Episode>& eps, const std::
   const int D = bins.dim();
   const int64_t K = opt.chunk;
   OpenLoopStats s;
+  s.stride = opt.stride;
   s.l1_per_dim.assign(D, 0.0);
   double first = 0, agree = 0;
   for (int64_t id : ids) {
@@ -73,7 +74,7 @@ OpenLoopStats open_loop_actions(const LoadedRun& run, const std::vector<data::Ep
 }
 
 nlohmann::json open_loop_json(const OpenLoopStats& s) {
-  return {{"chunks", s.chunks}, {"l1", s.l1}, {"l1_first", s.l1_first}, {"l1_per_dim", s.l1_per_dim},
+  return {{"stride", s.stride}, {"chunks", s.chunks}, {"l1", s.l1}, {"l1_first", s.l1_first}, {"l1_per_dim", s.l1_per_dim},
           {"gripper_agree", s.gripper_agree}};
 }
 

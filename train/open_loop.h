@@ -19,7 +19,11 @@
 
 namespace rynn::train {
 
+// The stride `rynn eval --open-loop` compares at (written into report.json with the numbers).
+constexpr int64_t kOpenLoopStride = 5;
+
 struct OpenLoopStats {
+  int64_t stride = 0;               // every stride-th step of each episode
   int64_t chunks = 0;               // predictions compared
   std::vector<double> l1_per_dim;   // (D) mean |pred - truth|, normalised units, over chunks x K
   double l1 = 0;                    // mean over dims

@@ -109,7 +109,8 @@ std::string resolved_value(const RunConfig& cfg, const std::string& key) {
     if (!n.IsMap() || !n[p]) return "";
     n = n[p];
   }
-  return n.IsScalar() || n.IsSequence() ? value_text(n, key) : "";
+  if (n.IsScalar()) return n.Scalar();  // discrete, not the emitter's "discrete"
+  return n.IsSequence() ? value_text(n, key) : "";
 }
 
 void log_line(const SweepOptions& opt, const std::string& s) {

@@ -107,6 +107,7 @@ TEST(EvalCli, ReportHasTheOpenLoopActionErrorOfHeldOutAndTrainingEpisodes) {
   for (const char* split : {"val", "train"}) {
     const auto& s = ol.at(split);
     EXPECT_GT(s.at("chunks").get<int>(), 0) << split;
+    EXPECT_EQ(s.at("stride").get<int>(), 5) << split;
     ASSERT_EQ(s.at("l1_per_dim").size(), 7u) << split;
     double mean = 0;
     for (const auto& d : s.at("l1_per_dim")) {
@@ -127,6 +128,7 @@ TEST(EvalCli, ReportHasTheOpenLoopActionErrorOfHeldOutAndTrainingEpisodes) {
   std::ifstream md(out / "report.md");
   std::string text((std::istreambuf_iterator<char>(md)), {});
   EXPECT_NE(text.find("## Open-loop actions"), std::string::npos);
+  EXPECT_NE(text.find("recorded chunk, every 5th step;"), std::string::npos) << text;
   ASSERT_EQ(sh(bin() + " eval " + run.string() + " --policy-only --tasks 0 --trials 1 --videos 0 --threads 1 --open-loop 0 --out " +
                out.string()),
             0);

@@ -95,18 +95,22 @@ TEST(Sweep, RunsListNamedEntriesNestedOverridesAndColumns) {
   std::string f = sweep_file("l", "name: l\noverrides: {eval.trials: 3}\nruns:\n"
                                   "  - {name: off, overrides: {train: {wm_ratio: 0.0}}}\n"
                                   "  - overrides: {train.wm_ratio: 0.5, sequence.state: false}\n"
-                                  "  - {}\n");
+                                  "  - {}\n"
+                                  "  - {name: disc, overrides: {model.head: discrete}}\n");
   SweepSpec s = load_sweep(f);
-  ASSERT_EQ(s.runs.size(), 3u);
+  ASSERT_EQ(s.runs.size(), 4u);
   EXPECT_EQ(s.runs[0].name, "l-off");
   EXPECT_EQ(s.runs[1].name, "l-wm_ratio=0.5-state=false");
   EXPECT_EQ(s.runs[2].name, "l-base");
-  EXPECT_EQ(s.keys, (std::vector<std::string>{"train.wm_ratio", "sequence.state"}));
+  EXPECT_EQ(s.keys, (std::vector<std::string>{"train.wm_ratio", "sequence.state", "model.head"}));
   EXPECT_DOUBLE_EQ(s.runs[0].cfg.train.wm_ratio, 0.0);
   EXPECT_DOUBLE_EQ(s.runs[1].cfg.train.wm_ratio, 0.5);
   EXPECT_FALSE(s.runs[1].cfg.sequence.state);
   EXPECT_TRUE(s.runs[0].cfg.sequence.state);
   for (auto& r : s.runs) EXPECT_EQ(r.cfg.eval.trials, 3);
+  // The table shows each run's resolved values as written in a config, strings without YAML quotes.
+  EXPECT_EQ(collect_row(s, s.runs[3]).values, (std::vector<std::string>{"0.5", "true", "discrete"}));
+  EXPECT_EQ(collect_row(s, s.runs[1]).values, (std::vector<std::string>{"0.5", "false", "continuous"}));
 }
 
 TEST(Sweep, BadSweepFilesGiveOneClearError) {
