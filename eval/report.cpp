@@ -1,6 +1,5 @@
 #include "eval/report.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -221,11 +220,10 @@ std::string report_markdown(const EvalReport& r) {
   if (r.meta.contains("open_loop") && r.meta["open_loop"].is_object() && !r.meta["open_loop"].empty()) {
     // Written by rynn eval (train::open_loop_json):
     // {"val"|"train": {stride, chunks, l1, l1_first, l1_per_dim, gripper_agree}}.
-    int64_t stride = 0;
-    for (auto& [name, v] : r.meta["open_loop"].items()) stride = std::max<int64_t>(stride, v.value("stride", (int64_t)0));
+    // Every split is compared at the same stride.
+    const int64_t stride = r.meta["open_loop"].begin()->value("stride", (int64_t)0);
     md << "## Open-loop actions\n\nThe predicted chunk from recorded observations against the recorded chunk, "
-       << (stride > 0 ? "every " + std::to_string(stride) + "th step" : std::string("at a stride not recorded"))
-       << "; mean |error| in normalised [-1, 1] units.\n\n"
+       << "every " << stride << "th step; mean |error| in normalised [-1, 1] units.\n\n"
        << "| episodes | chunks | L1 (all) | L1 (first action) | L1 per dim | gripper sign agrees |\n|---|---|---|---|---|---|\n";
     for (auto& [name, v] : r.meta["open_loop"].items()) {
       std::string dims;

@@ -102,8 +102,9 @@ int64_t checkpoint_step(const std::string& dir) {
 }
 
 // Value of a dotted key in the resolved config.
-std::string resolved_value(const RunConfig& cfg, const std::string& key) {
-  YAML::Node n = YAML::Load(to_yaml(cfg));
+// `resolved` is YAML::Load(to_yaml(cfg)) of the run's config.
+std::string resolved_value(const YAML::Node& resolved, const std::string& key) {
+  YAML::Node n = YAML::Clone(resolved);  // `n = n[p]` below assigns into the node it holds: walk a copy
   std::stringstream ss(key);
   for (std::string p; std::getline(ss, p, '.');) {
     if (!n.IsMap() || !n[p]) return "";
@@ -445,7 +446,8 @@ const std::vector<std::string>& metric_columns() {
 SweepRow collect_row(const SweepSpec& spec, const SweepRun& run) {
   SweepRow row;
   row.run = run.name;
-  for (auto& k : spec.keys) row.values.push_back(resolved_value(run.cfg, k));
+  const YAML::Node resolved = YAML::Load(to_yaml(run.cfg));
+  for (auto& k : spec.keys) row.values.push_back(resolved_value(resolved, k));
   RunState st = inspect_run(run);
   RunRecord rec = read_record(run.dir);
   if (!st.mismatch.empty()) row.status = "stale: " + st.mismatch;
