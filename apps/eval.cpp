@@ -81,10 +81,8 @@ int run(const std::vector<std::string>& argv) {
   const int64_t n_open_loop = a.get_int("--open-loop", 4);
   if (n_open_loop < 0) throw_error("rynn eval: --open-loop must be >= 0 (0: skip), got ", n_open_loop);
   if (!a.has("--wm-only") && n_open_loop > 0) {
-    // Open-loop action error on held-out and on training episodes (the same number of each).
-    auto first_n = [n_open_loop](const std::vector<int64_t>& v) {
-      return std::vector<int64_t>(v.begin(), v.begin() + std::min<int64_t>(n_open_loop, (int64_t)v.size()));
-    };
+    // Open-loop action error on held-out and on training episodes (the same number of each, every task in turn).
+    auto first_n = [&](const std::vector<int64_t>& v) { return train::spread_over_instructions(episodes(), v, n_open_loop); };
     set_num_threads(0);
     nlohmann::json ol;
     if (!fs::exists(cfg.data.path)) {  // a run directory copied without its dataset: the closed loop needs none
@@ -181,9 +179,9 @@ RYNN_COMMAND("eval", "evaluate a trained run: success rate, world-model metrics,
              "bank, not published LPIPS/FVD). --blind blanks the instruction (the instruction-blind ablation).\n"
              "--videos N: rollout videos per task (world-model videos follow eval.videos); --threads: episodes in\n"
              "parallel (default 2). --open-loop N: action error of the predicted chunk against the recorded one on N\n"
-             "held-out and N training episodes (every " + std::to_string(rynn::train::kOpenLoopStride) +
-                 "th step; normalised L1 per dim, gripper sign agreement;\n"
-             "0: skip), in report.json under meta.open_loop.\n"
+             "held-out and N training episodes, each task in turn (every " + std::to_string(rynn::train::kOpenLoopStride) +
+                 "th step; normalised L1 per dim,\n"
+             "gripper sign agreement; 0: skip), in report.json under meta.open_loop.\n"
              "Writes report.json, report.md, plots/ and videos/ into RUN_DIR (or --out).",
              run);
 

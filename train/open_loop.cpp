@@ -73,6 +73,26 @@ OpenLoopStats open_loop_actions(const LoadedRun& run, const std::vector<data::Ep
   });
 }
 
+std::vector<int64_t> spread_over_instructions(const std::vector<data::Episode>& eps, const std::vector<int64_t>& ids,
+                                              int64_t n) {
+  std::vector<std::string> order;                 // instructions, first seen first
+  std::vector<std::vector<int64_t>> by;           // ids of each
+  for (int64_t id : ids) {
+    const std::string& ins = eps.at(id).instruction;
+    auto it = std::find(order.begin(), order.end(), ins);
+    if (it == order.end()) { order.push_back(ins); by.emplace_back(); it = order.end() - 1; }
+    by[it - order.begin()].push_back(id);
+  }
+  std::vector<int64_t> out;
+  for (size_t round = 0; (int64_t)out.size() < n; ++round) {
+    bool any = false;
+    for (size_t i = 0; i < by.size() && (int64_t)out.size() < n; ++i)
+      if (round < by[i].size()) { out.push_back(by[i][round]); any = true; }
+    if (!any) break;
+  }
+  return out;
+}
+
 nlohmann::json open_loop_json(const OpenLoopStats& s) {
   return {{"stride", s.stride}, {"chunks", s.chunks}, {"l1", s.l1}, {"l1_first", s.l1_first}, {"l1_per_dim", s.l1_per_dim},
           {"gripper_agree", s.gripper_agree}};

@@ -51,6 +51,11 @@ OpenLoopStats open_loop_actions(const LoadedRun& run, const std::vector<data::Ep
                                 const std::vector<int64_t>& ids, int64_t stride, const ModelPolicyOptions& opt = {});
 nlohmann::json open_loop_json(const OpenLoopStats& s);
 
+// Up to n of ids, taken in turn from each instruction (first-seen order; ids in their order within one), so a
+// run over several tasks compares every task rather than the first task's episodes only.
+std::vector<int64_t> spread_over_instructions(const std::vector<data::Episode>& eps, const std::vector<int64_t>& ids,
+                                              int64_t n);
+
 // The observation of step t of a recorded episode (frames as stored, state; wrist only when asked).
 sim::Observation observation_at(const data::Episode& e, int64_t t, bool wrist);
 

@@ -148,4 +148,18 @@ TEST(OpenLoop, AWrongChunkLengthIsAnError) {
   EXPECT_ANY_THROW(train::open_loop_error(eps, {0}, b, o, s));
 }
 
+TEST(OpenLoop, EpisodesAreSpreadOverInstructionsInTurn) {
+  std::vector<data::Episode> eps(7);
+  const char* ins[7] = {"a", "a", "a", "b", "a", "c", "b"};
+  for (int i = 0; i < 7; ++i) eps[i].instruction = ins[i];
+  const std::vector<int64_t> ids = {0, 1, 2, 3, 4, 5, 6};
+  // Rounds: a b c (0 3 5), then a b (1 6), then a (2, 4).
+  EXPECT_EQ(train::spread_over_instructions(eps, ids, 4), (std::vector<int64_t>{0, 3, 5, 1}));
+  EXPECT_EQ(train::spread_over_instructions(eps, ids, 2), (std::vector<int64_t>{0, 3}));
+  EXPECT_EQ(train::spread_over_instructions(eps, ids, 100), (std::vector<int64_t>{0, 3, 5, 1, 6, 2, 4}));
+  EXPECT_TRUE(train::spread_over_instructions(eps, ids, 0).empty());
+  // Only the ids given, in their order within an instruction.
+  EXPECT_EQ(train::spread_over_instructions(eps, {4, 6, 2, 3}, 3), (std::vector<int64_t>{4, 6, 2}));
+}
+
 }  // namespace
