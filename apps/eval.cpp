@@ -82,14 +82,14 @@ int run(const std::vector<std::string>& argv) {
   if (n_open_loop < 0) throw_error("rynn eval: --open-loop must be >= 0 (0: skip), got ", n_open_loop);
   if (!a.has("--wm-only") && n_open_loop > 0) {
     // Open-loop action error on held-out and on training episodes (the same number of each, every task in turn).
-    auto first_n = [&](const std::vector<int64_t>& v) { return train::spread_over_instructions(episodes(), v, n_open_loop); };
+    auto per_task = [&](const std::vector<int64_t>& v) { return train::spread_over_instructions(episodes(), v, n_open_loop); };
     set_num_threads(0);
     nlohmann::json ol;
     if (!fs::exists(cfg.data.path)) {  // a run directory copied without its dataset: the closed loop needs none
       std::fprintf(stderr, "warning: %s: no dataset, so no open-loop action error (--open-loop 0 silences this)\n",
                    cfg.data.path.c_str());
     } else {
-      for (auto [name, ids] : {std::pair{"val", first_n(run.val_episodes)}, std::pair{"train", first_n(run.train_episodes)}}) {
+      for (auto [name, ids] : {std::pair{"val", per_task(run.val_episodes)}, std::pair{"train", per_task(run.train_episodes)}}) {
         if (ids.empty()) continue;
         ol[name] = train::open_loop_json(train::open_loop_actions(run, episodes(), ids, train::kOpenLoopStride, {head, 0, a.has("--blind")}));
         ol[name]["episodes"] = ids;
