@@ -58,7 +58,8 @@ class Predictor : public rynn::eval::FramePredictor, public rynn::eval::FrameRef
 
 int run(const std::vector<std::string>& argv) {
   using namespace rynn;
-  app::Args a("eval", argv, {"--suite", "--tasks", "--trials", "--head", "--out", "--videos", "--replan", "--threads", "--open-loop"},
+  app::Args a("eval", argv, {"--suite", "--tasks", "--trials", "--head", "--out", "--videos", "--replan", "--threads", "--open-loop",
+                                 "--open-loop-stride", "--open-loop-until"},
               {"--wm-only", "--policy-only", "--blind"});
   if (a.positional().size() != 1) throw_error("rynn eval: expected one RUN_DIR (see rynn eval --help)");
   train::LoadedRun run = train::load_run(a.positional()[0]);
@@ -80,6 +81,10 @@ int run(const std::vector<std::string>& argv) {
   };
   const int64_t n_open_loop = a.get_int("--open-loop", 4);
   if (n_open_loop < 0) throw_error("rynn eval: --open-loop must be >= 0 (0: skip), got ", n_open_loop);
+  const int64_t ol_stride = a.get_int("--open-loop-stride", train::kOpenLoopStride);
+  if (ol_stride < 1) throw_error("rynn eval: --open-loop-stride must be >= 1, got ", ol_stride);
+  const int64_t ol_until = a.get_int("--open-loop-until", 0);
+  if (ol_until < 0) throw_error("rynn eval: --open-loop-until must be >= 0 (0: the whole episode), got ", ol_until);
   if (!a.has("--wm-only") && n_open_loop > 0) {
     // Open-loop action error on held-out and on training episodes (the same number of each, every task in turn).
     auto per_task = [&](const std::vector<int64_t>& v) { return train::spread_over_instructions(episodes(), v, n_open_loop); };
@@ -91,7 +96,7 @@ int run(const std::vector<std::string>& argv) {
     } else {
       for (auto [name, ids] : {std::pair{"val", per_task(run.val_episodes)}, std::pair{"train", per_task(run.train_episodes)}}) {
         if (ids.empty()) continue;
-        ol[name] = train::open_loop_json(train::open_loop_actions(run, episodes(), ids, train::kOpenLoopStride, {head, 0, a.has("--blind")}));
+        ol[name] = train::open_loop_json(train::open_loop_actions(run, episodes(), ids, ol_stride, {head, 0, a.has("--blind")}, ol_until));
         ol[name]["episodes"] = ids;
       }
     }
@@ -171,7 +176,7 @@ int run(const std::vector<std::string>& argv) {
 RYNN_COMMAND("eval", "evaluate a trained run: success rate, world-model metrics, Hz -> report.{json,md}",
              "usage: rynn eval RUN_DIR [--suite S] [--tasks 0,3] [--trials N] [--head continuous|discrete]\n"
              "                 [--wm-only | --policy-only] [--blind] [--replan n] [--videos N] [--threads 2] [--open-loop 4]\n"
-             "                 [--out DIR]\n"
+             "                 [--open-loop-stride 5] [--open-loop-until T] [--out DIR]\n"
              "Closed loop (LIBERO protocol): per task N trials from the fixed initial states, 10 wait steps, then\n"
              "the policy until success or the step limit; chunks execute open-loop (or re-plan every n steps).\n"
              "World model: held-out episodes rolled out autoregressively with the true actions, compared with the\n"
@@ -179,9 +184,10 @@ RYNN_COMMAND("eval", "evaluate a trained run: success rate, world-model metrics,
              "bank, not published LPIPS/FVD). --blind blanks the instruction (the instruction-blind ablation).\n"
              "--videos N: rollout videos per task (world-model videos follow eval.videos); --threads: episodes in\n"
              "parallel (default 2). --open-loop N: action error of the predicted chunk against the recorded one on N\n"
-             "held-out and N training episodes, each task in turn (every " + std::to_string(rynn::train::kOpenLoopStride) +
-                 "th step; normalised L1 per dim,\n"
-             "gripper sign agreement; 0: skip), in report.json under meta.open_loop.\n"
+             "held-out and N training episodes, each task in turn (every --open-loop-stride'th step, default " +
+                 std::to_string(rynn::train::kOpenLoopStride) + "; normalised L1 per dim,\n"
+             "gripper sign agreement; 0: skip), in report.json under meta.open_loop. --open-loop-until T compares only\n"
+             "chunks that start before step T (where tasks sharing a scene differ by their instruction alone).\n"
              "Writes report.json, report.md, plots/ and videos/ into RUN_DIR (or --out).",
              run);
 

@@ -33,9 +33,13 @@ Sampler::Sampler(const std::vector<TokenizedEpisode>& episodes, const tok::Seque
   RYNN_CHECK(cfg_.world >= 1 && cfg_.rank >= 0 && cfg_.rank < cfg_.world) << "sampler: bad rank/world";
   if (cfg_.batch % cfg_.world != 0)
     throw_error("train.batch ", cfg_.batch, " must be divisible by the number of MPI ranks ", cfg_.world);
+  if (cfg_.early_steps < 0 || cfg_.early_repeat < 1)
+    throw_error("sampler: early_steps must be >= 0 and early_repeat >= 1, got ", cfg_.early_steps, " and ",
+                cfg_.early_repeat);
   for (int32_t e = 0; e < (int32_t)eps_.size(); ++e) {
     int64_t T = eps_[e].length();
-    for (int32_t t = 0; t < T; ++t) vla_.push_back({e, t});
+    for (int32_t t = 0; t < T; ++t)
+      for (int64_t r = 0; r < (t < cfg_.early_steps ? cfg_.early_repeat : 1); ++r) vla_.push_back({e, t});
     for (int32_t t = 0; t + 1 < T; ++t) wm_.push_back({e, t});
   }
   if (cfg_.wm_ratio < 1.0 && vla_.empty()) throw_error("sampler: no VLA samples (no episode has a frame)");

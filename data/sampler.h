@@ -5,6 +5,7 @@
 // actions a_t..a_{t+K-1} (the last action repeated past the end of the episode); WM (e, t) for t < T-1:
 // frame t, action a_t -> frame t+1. Each kind has its own pool, shuffled with a seed per pass; sample i of
 // the global stream is WM iff floor((i+1) r) > floor(i r) (r = wm_ratio): an exact ratio, no randomness.
+// Optionally the first `early_steps` VLA items of each episode are repeated in the pool (early_repeat copies).
 // The stream depends only on (seed, position), so a saved position resumes it exactly, and MPI ranks take
 // disjoint slices of the same global batch. A background thread builds batches ahead of the trainer.
 #include <condition_variable>
@@ -41,6 +42,10 @@ struct SamplerConfig {
   int rank = 0, world = 1;  // this process takes samples [rank*B/world, (rank+1)*B/world) of each batch
   int prefetch = 2;         // batches built ahead in the background (0: build on the caller's thread)
   std::vector<int32_t> wm_prompt;  // text ids of tok::kWmPrompt
+  // VLA items with t < early_steps enter the VLA pool early_repeat times (1: every item once per pass). The first
+  // steps of an episode are where only the instruction tells tasks that share a scene apart.
+  int64_t early_steps = 0;
+  int64_t early_repeat = 1;
 };
 
 // A padded batch, ready for the model. Labels are aligned with ids (Hugging Face convention, as the

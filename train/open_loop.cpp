@@ -23,18 +23,19 @@ sim::Observation observation_at(const data::Episode& e, int64_t t, bool wrist) {
 OpenLoopStats open_loop_error(const std::vector<data::Episode>& eps, const std::vector<int64_t>& ids,
                               const tok::BinTokenizer& bins, const OpenLoopOptions& opt,
                               const std::function<ChunkPredictor(const data::Episode&)>& make) {
-  RYNN_CHECK(opt.stride >= 1 && opt.chunk >= 1 && opt.history >= 1)
-      << "stride " << opt.stride << ", chunk " << opt.chunk << ", history " << opt.history;
+  RYNN_CHECK(opt.stride >= 1 && opt.chunk >= 1 && opt.history >= 1 && opt.until >= 0)
+      << "stride " << opt.stride << ", chunk " << opt.chunk << ", history " << opt.history << ", until " << opt.until;
   const int D = bins.dim();
   const int64_t K = opt.chunk;
   OpenLoopStats s;
   s.stride = opt.stride;
+  s.until = opt.until;
   s.l1_per_dim.assign(D, 0.0);
   double first = 0, agree = 0;
   for (int64_t id : ids) {
     const data::Episode& e = eps.at(id);
     RYNN_CHECK(e.action_dim == D) << "episode " << id << ": action_dim " << e.action_dim << ", the statistics' " << D;
-    for (int64_t t = 0; t + K <= e.length; t += opt.stride) {
+    for (int64_t t = 0; t + K <= e.length && (opt.until == 0 || t < opt.until); t += opt.stride) {
       ChunkPredictor p = make(e);
       std::vector<std::vector<float>> pred;
       for (int64_t u = std::max<int64_t>(0, t - opt.history + 1); u <= t; ++u) pred = p(observation_at(e, u, opt.wrist));
@@ -61,8 +62,10 @@ OpenLoopStats open_loop_error(const std::vector<data::Episode>& eps, const std::
 }
 
 OpenLoopStats open_loop_actions(const LoadedRun& run, const std::vector<data::Episode>& eps,
-                                const std::vector<int64_t>& ids, int64_t stride, const ModelPolicyOptions& opt) {
+                                const std::vector<int64_t>& ids, int64_t stride, const ModelPolicyOptions& opt,
+                                int64_t until) {
   OpenLoopOptions o;
+  o.until = until;
   o.chunk = run.cfg.sequence.chunk;
   o.history = run.cfg.sequence.history;
   o.stride = stride;
@@ -94,7 +97,7 @@ std::vector<int64_t> spread_over_instructions(const std::vector<data::Episode>& 
 }
 
 nlohmann::json open_loop_json(const OpenLoopStats& s) {
-  return {{"stride", s.stride}, {"chunks", s.chunks}, {"l1", s.l1}, {"l1_first", s.l1_first}, {"l1_per_dim", s.l1_per_dim},
+  return {{"stride", s.stride}, {"until", s.until}, {"chunks", s.chunks}, {"l1", s.l1}, {"l1_first", s.l1_first}, {"l1_per_dim", s.l1_per_dim},
           {"gripper_agree", s.gripper_agree}};
 }
 

@@ -2,7 +2,7 @@
 // Open-loop action error: the chunk a policy predicts from a recorded observation history, against the chunk
 // the demonstration recorded there. It separates "the model does not fit its data" (large error on training
 // episodes) from "it fits but drifts in closed loop" (small error, low success).
-//   For each episode and every `stride`-th t with t + K <= T: a fresh predictor sees the observations
+//   For each episode and every `stride`-th t with t + K <= T (and t < until when set): a fresh predictor sees the observations
 //   max(0, t-M+1) .. t in order (frames and the state of each step); its last K x D chunk is compared with
 //   actions t .. t+K-1 in the normalised [-1, 1] action space of `bins`.
 #include <cstdint>
@@ -24,6 +24,7 @@ constexpr int64_t kOpenLoopStride = 5;
 
 struct OpenLoopStats {
   int64_t stride = 0;               // every stride-th step of each episode
+  int64_t until = 0;                // only chunks starting before this step (0: the whole episode)
   int64_t chunks = 0;               // predictions compared
   std::vector<double> l1_per_dim;   // (D) mean |pred - truth|, normalised units, over chunks x K
   double l1 = 0;                    // mean over dims
@@ -38,6 +39,8 @@ struct OpenLoopOptions {
   int64_t chunk = 5;     // K
   int64_t history = 2;   // M
   int64_t stride = 5;
+  int64_t until = 0;     // compare chunks starting at t < until only (0: every t); the first steps are where
+                         // tasks that share a scene differ by their instruction alone
   bool wrist = true;     // fill Observation::wrist
 };
 
@@ -48,7 +51,8 @@ OpenLoopStats open_loop_error(const std::vector<data::Episode>& eps, const std::
 
 // A trained run's policy (opt: its head and blind setting; replan is not used), K, M and wrist of its config.
 OpenLoopStats open_loop_actions(const LoadedRun& run, const std::vector<data::Episode>& eps,
-                                const std::vector<int64_t>& ids, int64_t stride, const ModelPolicyOptions& opt = {});
+                                const std::vector<int64_t>& ids, int64_t stride, const ModelPolicyOptions& opt = {},
+                                int64_t until = 0);
 nlohmann::json open_loop_json(const OpenLoopStats& s);
 
 // Up to n of ids, taken in turn from each instruction (first-seen order; ids in their order within one), so a

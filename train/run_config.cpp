@@ -88,6 +88,9 @@ void OptimConfig::visit(ConfigVisitor& v) {
   v.field("wm_ratio", wm_ratio, "fraction of world-model samples (0.5 = the paper's 1:1 mix)", unit_interval());
   v.field("action_weight", action_weight, "weight of the action-token cross-entropy", non_negative());
   v.field("image_weight", image_weight, "weight of the image-token cross-entropy", non_negative());
+  v.field("early_steps", early_steps, "VLA samples at t < early_steps of an episode are drawn early_repeat times as often",
+          at_least(0));
+  v.field("early_repeat", early_repeat, "copies of each early VLA sample per pass (1: uniform over steps)", at_least(1));
   v.field("log_every", log_every, "metrics.jsonl line every n steps", at_least(1));
   v.field("ckpt_every", ckpt_every, "checkpoint every n steps", at_least(1));
   v.field("keep_last", keep_last, "checkpoints kept", at_least(1));

@@ -93,6 +93,8 @@ struct OptimConfig {
   double wm_ratio = 0.5;     // fraction of world-model samples in the mix (paper 1:1); 0 = VLA only, 1 = WM only
   double action_weight = 1.0;  // weight of the action-token CE
   double image_weight = 1.0;   // weight of the image-token CE
+  int64_t early_steps = 0;     // VLA samples at t < early_steps of an episode ...
+  int64_t early_repeat = 1;    // ... are drawn early_repeat times as often (1: uniform)
   int64_t log_every = 10;
   int64_t ckpt_every = 200;
   int64_t keep_last = 3;

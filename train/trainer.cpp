@@ -189,6 +189,8 @@ TrainResult run_training(const RunConfig& cfg, const TrainOptions& opt) {
 
   data::SamplerConfig sc;
   sc.wm_ratio = cfg.train.wm_ratio;
+  sc.early_steps = cfg.train.early_steps;
+  sc.early_repeat = cfg.train.early_repeat;
   sc.batch = cfg.train.batch;
   sc.seed = (uint64_t)cfg.train.seed;
   sc.vla_mask = cfg.sequence.action_mask ? tok::MaskKind::kAction : tok::MaskKind::kCausal;

@@ -137,6 +137,36 @@ TEST(OpenLoop, APredictorSeesTheHistoryInOrderEndingAtT) {
   EXPECT_EQ(seen[3], (std::vector<int>{4, 5, 6}));
 }
 
+TEST(OpenLoop, UntilComparesOnlyTheChunksThatStartBeforeIt) {
+  std::vector<data::Episode> eps{episode(20), episode(6)};
+  train::OpenLoopOptions o;
+  o.chunk = 3;
+  o.history = 1;
+  o.stride = 2;
+  o.until = 7;  // t = 0, 2, 4, 6 of episode 0; t = 0, 2 of episode 1 (t + 3 <= 6)
+  auto b = bins();
+  std::vector<int> starts;
+  auto make = [&](const data::Episode&) -> train::ChunkPredictor {
+    return [&starts](const sim::Observation& obs) {
+      starts.push_back((int)obs.state[0]);
+      return std::vector<std::vector<float>>(3, std::vector<float>(kD, 0.0f));
+    };
+  };
+  auto s = train::open_loop_error(eps, {0, 1}, b, o, make);
+  EXPECT_EQ(starts, (std::vector<int>{0, 2, 4, 6, 0, 2}));
+  EXPECT_EQ(s.chunks, 6);
+  EXPECT_EQ(s.until, 7);
+  // The error is that of the early chunks alone: zero prediction, so mean |normalised truth| over those steps.
+  double want = 0;
+  for (int t : {0, 2, 4, 6, 0, 2})
+    for (int k = 0; k < 3; ++k)
+      for (int d = 0; d < kD; ++d) want += std::abs(b.normalise(0.0f, d) - b.normalise(eps[0].actions[(t + k) * kD + d], d));
+  EXPECT_NEAR(s.l1, want / (6.0 * 3 * kD), 1e-9);
+  o.until = 0;  // every t again: 0..16 step 2 (9) + 0, 2 (2)
+  starts.clear();
+  EXPECT_EQ(train::open_loop_error(eps, {0, 1}, b, o, make).chunks, 11);
+}
+
 TEST(OpenLoop, AWrongChunkLengthIsAnError) {
   std::vector<data::Episode> eps{episode(6)};
   train::OpenLoopOptions o;

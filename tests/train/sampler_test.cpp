@@ -1,6 +1,7 @@
 // The mixed VLA/WM sampler: exact ratio, determinism, resume, MPI slices, padding and shifted targets.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <memory>
 #include <set>
 
@@ -63,6 +64,35 @@ TEST(Sampler, ExactMixAndEveryItemOncePerPass) {
   }
   EXPECT_EQ(wm, 15);
   EXPECT_EQ((int)seen.size(), 15);  // every (episode, t) once
+}
+
+TEST(Sampler, EarlyStepsAreRepeatedInTheVlaPool) {
+  Fixture f;
+  auto c = f.cfg();
+  c.early_steps = 2;
+  c.early_repeat = 3;
+  data::Sampler s(f.eps, *f.builder, f.vocab.special(tok::Special::kPad), c);
+  // t = 0, 1 of each of the 3 episodes three times, the rest (2 + 3 + 4) once.
+  EXPECT_EQ(s.vla_items(), 3 * 2 * 3 + 2 + 3 + 4);
+  EXPECT_EQ(s.wm_items(), 3 + 4 + 5);  // world-model pool untouched
+  std::map<std::vector<int32_t>, int> count;
+  int vla = 0;
+  for (int i = 0; vla < s.vla_items(); ++i) {  // one full pass over the VLA pool
+    auto smp = s.sample(i);
+    if (smp.kind != tok::SampleKind::kVla) continue;
+    ++vla;
+    ++count[smp.ids];
+  }
+  EXPECT_EQ((int)count.size(), 15);  // still every (episode, t), now 6 of them three times
+  int thrice = 0, once = 0;
+  for (auto& [ids, n] : count) {
+    thrice += n == 3;
+    once += n == 1;
+  }
+  EXPECT_EQ(thrice, 6);
+  EXPECT_EQ(once, 9);
+  c.early_repeat = 0;
+  EXPECT_THROW(data::Sampler(f.eps, *f.builder, f.vocab.special(tok::Special::kPad), c), std::exception);
 }
 
 static std::vector<uint8_t> bytes_u8(const Tensor& t) { return std::vector<uint8_t>(t.data_u8(), t.data_u8() + t.numel()); }
