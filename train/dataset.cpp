@@ -10,6 +10,7 @@
 #include "data/preprocess.h"
 #include "sim/env.h"
 #include "sim/rollout.h"
+#include "sim/task.h"
 
 namespace rynn::train {
 
@@ -108,15 +109,22 @@ void ensure_dataset(const DataConfig& cfg, const std::string& where) {
   if (dataset_present(cfg.path)) return;
   if (cfg.generate_suite.empty())
     throw_error(where, ": data.path: ", cfg.path, " holds no LIBERO or LeRobot dataset (set data.generate_suite to make one)");
-  std::fprintf(stderr, "data: %s is empty; generating %lld demos per task of suite %s\n", cfg.path.c_str(),
-               (long long)cfg.demos, cfg.generate_suite.c_str());
   DemoGenOptions opt;
   opt.suite = cfg.generate_suite;
   opt.tasks = cfg.tasks;
   opt.demos = cfg.demos;
   opt.res = cfg.render_res;
   opt.seed = (uint64_t)cfg.split_seed;
-  opt.format = cfg.format == "lerobot" ? "lerobot" : "libero";
+  // LIBERO files hold the Panda's 8-D state (ee_pos, ee_ori, gripper); an SO100 suite (6 joints) is written as
+  // a LeRobot dataset, as LeRobot records that arm.
+  const auto& tasks = sim::suite_tasks(cfg.generate_suite);
+  const bool so100 = !tasks.empty() && tasks[0].robot == sim::Robot::kSo100;
+  if (so100 && cfg.format == "libero")
+    throw_error(where, ": data.format: libero holds the Panda's 8-D state, but suite ", cfg.generate_suite,
+                " has the SO100 arm (6-D state); use data.format: lerobot or auto");
+  opt.format = cfg.format == "lerobot" || so100 ? "lerobot" : "libero";
+  std::fprintf(stderr, "data: %s is empty; generating %lld demos per task of suite %s\n", cfg.path.c_str(),
+               (long long)cfg.demos, cfg.generate_suite.c_str());
   // Generate into a temporary directory and rename: an interrupted generation leaves no half dataset.
   std::string tmp = cfg.path + ".partial";
   fs::remove_all(tmp);

@@ -73,3 +73,35 @@ TEST(GeneratedDemos, LeRobotFormatOnFirstUse) {
   EXPECT_GT(eps[0].length, 10);
   fs::remove_all(dir);
 }
+
+// An SO100 suite has a 6-D joint state, which LIBERO files cannot hold: format auto writes LeRobot, and an
+// explicit libero is one clear error naming the field, before any demo is made.
+TEST(GeneratedDemos, So100SuiteIsWrittenAsLeRobotUnderAuto) {
+  const fs::path dir = fs::temp_directory_path() / ("rynn_dataset_so100_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  train::DataConfig cfg;
+  cfg.path = (dir / "so100").string();
+  cfg.format = "auto";
+  cfg.generate_suite = "so100_block";
+  cfg.tasks = {0};
+  cfg.demos = 1;
+  cfg.render_res = 16;
+  cfg.image_size = 16;
+  train::ensure_dataset(cfg, "test");
+  EXPECT_TRUE(fs::exists(fs::path(cfg.path) / "meta" / "info.json"));
+  auto eps = train::load_episodes(cfg);
+  ASSERT_EQ(eps.size(), 1u);
+  EXPECT_EQ(eps[0].state_dim, 6);
+  EXPECT_GT(eps[0].length, 10);
+
+  cfg.path = (dir / "so100_libero").string();
+  cfg.format = "libero";
+  try {
+    train::ensure_dataset(cfg, "cfg.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("cfg.yaml: data.format"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(cfg.path + ".partial"));
+  fs::remove_all(dir);
+}
