@@ -67,18 +67,21 @@ rynn::data::Episode to_episode(const rynn::sim::EpisodeRecord& r, const rynn::si
 RYNN_COMMAND(
     "sim gen", "generate scripted-expert demonstrations (LIBERO HDF5 or LeRobot)",
     "usage: rynn sim gen --suite S [--tasks 0,3] --demos N --out DIR [--format libero|lerobot] [--res 128] [--seed 0]\n"
+    "                    [--shared-layouts]\n"
     "       rynn sim gen --suite S [--tasks 0,3] --dry-run [--inits 50] [--seed 0]\n\n"
     "Runs each task's scripted expert from fresh initial states (never the 50 evaluation states) until N\n"
     "episodes succeed (at most 2N+10 tries) and keeps only the successful ones.\n"
     "  --format libero   (default) DIR/<task_name>_demo.hdf5 per task, LIBERO layout (Panda suites only)\n"
     "  --format lerobot  DIR is one LeRobot v2.1 dataset with every task of the run (DIR must not exist)\n"
+    "  --shared-layouts  demo k of every task starts from the same layout (tasks of one scene then differ\n"
+    "                    only by their instruction at the first step; data.shared_layouts in a run config)\n"
     "  --dry-run         no rendering, no files: the expert's success over the first --inits evaluation states\n"
     "The same --seed gives the same files. Progress goes to stderr; a JSON summary with the expert's success\n"
     "rate per task to stdout.",
     [](const std::vector<std::string>& argv) -> int {
       using namespace rynn;
       app::Args args("sim gen", argv, {"--suite", "--tasks", "--demos", "--out", "--format", "--res", "--seed", "--inits"},
-                     {"--dry-run"});
+                     {"--dry-run", "--shared-layouts"});
       const auto t0 = std::chrono::steady_clock::now();
       const std::string suite = args.require("--suite");
       const auto infos = sim::tasks(suite);
@@ -108,6 +111,7 @@ RYNN_COMMAND(
       int total_ok = 0, total_tries = 0;
       for (int id : ids) {
         auto env = sim::Env::make(suite, id, dry ? 0 : res);
+        if (args.has("--shared-layouts")) env->share_demo_layouts(sim::suite_tasks(suite)[0].seed);
         const auto& info = env->info();
         std::vector<data::Episode> eps;
         int tries = 0, ok = 0;

@@ -59,6 +59,7 @@ std::vector<DemoGenTaskResult> generate_demos(const std::string& out_dir, const 
   int64_t done = 0;
   for (auto id : ids) {
     auto env = sim::Env::make(opt.suite, (int)id, (int)opt.res);
+    if (opt.shared_layouts) env->share_demo_layouts(sim::suite_tasks(opt.suite)[0].seed);
     DemoGenTaskResult res;
     res.task = id;
     res.name = env->info().name;
@@ -115,6 +116,7 @@ void ensure_dataset(const DataConfig& cfg, const std::string& where) {
   opt.demos = cfg.demos;
   opt.res = cfg.render_res;
   opt.seed = (uint64_t)cfg.split_seed;
+  opt.shared_layouts = cfg.shared_layouts;
   // LIBERO files hold the Panda's 8-D state (ee_pos, ee_ori, gripper); an SO100 suite (6 joints) is written as
   // a LeRobot dataset, as LeRobot records that arm.
   const auto& tasks = sim::suite_tasks(cfg.generate_suite);

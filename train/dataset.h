@@ -17,6 +17,7 @@ struct DemoGenOptions {
   uint64_t seed = 0;
   std::string format = "libero";  // libero | lerobot
   bool quiet = false;
+  bool shared_layouts = false;    // demo k of every task starts from the same layout (Env::share_demo_layouts)
 };
 struct DemoGenTaskResult {
   int64_t task = 0;

@@ -11,6 +11,9 @@ void DataConfig::visit(ConfigVisitor& v) {
   v.field("tasks", tasks, "task ids to generate when making demos (empty: all); also eval's default tasks");
   v.field("demos", demos, "demos per task when generating", at_least(1));
   v.field("render_res", render_res, "sim render resolution when generating", at_least(16));
+  v.field("shared_layouts", shared_layouts,
+          "when generating: demo k of every task starts from the same layout (tasks of one scene then differ only by "
+          "their instruction at the first step)");
   v.field("image_size", image_size, "frames are resized to this square size", at_least(8));
   v.field("val_fraction", val_fraction, "fraction of episodes held out (below 1: some must train)", fraction_below_one());
   v.field("split_seed", split_seed, "seed of the train/validation split");

@@ -105,3 +105,43 @@ TEST(GeneratedDemos, So100SuiteIsWrittenAsLeRobotUnderAuto) {
   EXPECT_FALSE(fs::exists(cfg.path + ".partial"));
   fs::remove_all(dir);
 }
+
+// data.shared_layouts: demo k of every task starts from one layout, so two Goal tasks (one scene) have demos with
+// identical initial sim states; without it no two starts are alike. The evaluation states do not move.
+TEST(GeneratedDemos, SharedLayoutsGiveTasksOfOneSceneTheSameStarts) {
+  auto starts = [](bool shared) {
+    train::DemoGenOptions opt;
+    opt.suite = "goal";
+    opt.tasks = {2, 3};
+    opt.demos = 2;
+    opt.res = 16;
+    opt.quiet = true;
+    opt.shared_layouts = shared;
+    const fs::path dir = fs::temp_directory_path() / ("rynn_dataset_shared_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    auto res = train::generate_demos(dir.string(), opt);
+    std::vector<std::vector<std::vector<double>>> s;  // per task, per demo: the first sim state
+    for (auto& r : res) {
+      s.emplace_back();
+      for (auto& e : data::read_libero(r.file))
+        s.back().emplace_back(e.sim_states.begin(), e.sim_states.begin() + e.sim_state_dim);
+    }
+    fs::remove_all(dir);
+    return s;
+  };
+  auto count_equal = [](const std::vector<std::vector<std::vector<double>>>& s) {
+    int equal = 0;
+    for (auto& a : s[0])
+      for (auto& b : s[1]) equal += max_abs_diff(a, b.data(), a.size()) < 1e-9;
+    return equal;
+  };
+  auto shared = starts(true), own = starts(false);
+  ASSERT_EQ(shared.size(), 2u);
+  ASSERT_EQ(shared[0].size(), 2u);
+  ASSERT_EQ(shared[1].size(), 2u);
+  EXPECT_GE(count_equal(shared), 1);  // every demo whose attempt succeeded for both tasks (the expert rarely fails)
+  EXPECT_EQ(count_equal(own), 0);
+  auto a = sim::Env::make("goal", 2, 0), b = sim::Env::make("goal", 2, 0);
+  b->share_demo_layouts(12345);
+  EXPECT_EQ(a->init_state(0), b->init_state(0));  // evaluation states keep the task's seed
+}
