@@ -20,6 +20,18 @@ double max_abs_diff(const std::vector<double>& a, const double* b, size_t n) {
   for (size_t i = 0; i < n; ++i) m = std::max(m, std::abs(a[i] - b[i]));
   return m;
 }
+// One demo of task 0 of `suite` at 16 px, made on first use into dir/name.
+train::DataConfig one_demo(const fs::path& dir, const std::string& name, const std::string& suite, const std::string& format) {
+  train::DataConfig cfg;
+  cfg.path = (dir / name).string();
+  cfg.format = format;
+  cfg.generate_suite = suite;
+  cfg.tasks = {0};
+  cfg.demos = 1;
+  cfg.render_res = 16;
+  cfg.image_size = 16;
+  return cfg;
+}
 }  // namespace
 
 TEST(GeneratedDemos, NeverStartFromAnEvaluationState) {
@@ -57,14 +69,7 @@ TEST(GeneratedDemos, NeverStartFromAnEvaluationState) {
 TEST(GeneratedDemos, LeRobotFormatOnFirstUse) {
   const fs::path dir = fs::temp_directory_path() / ("rynn_dataset_lerobot_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  train::DataConfig cfg;
-  cfg.path = (dir / "spatial_lerobot").string();
-  cfg.format = "lerobot";
-  cfg.generate_suite = "spatial";
-  cfg.tasks = {0};
-  cfg.demos = 1;
-  cfg.render_res = 16;
-  cfg.image_size = 16;
+  train::DataConfig cfg = one_demo(dir, "spatial_lerobot", "spatial", "lerobot");
   train::ensure_dataset(cfg, "test");
   EXPECT_TRUE(fs::exists(fs::path(cfg.path) / "meta" / "info.json"));
   EXPECT_FALSE(fs::exists(cfg.path + ".partial"));
@@ -79,14 +84,7 @@ TEST(GeneratedDemos, LeRobotFormatOnFirstUse) {
 TEST(GeneratedDemos, So100SuiteIsWrittenAsLeRobotUnderAuto) {
   const fs::path dir = fs::temp_directory_path() / ("rynn_dataset_so100_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  train::DataConfig cfg;
-  cfg.path = (dir / "so100").string();
-  cfg.format = "auto";
-  cfg.generate_suite = "so100_block";
-  cfg.tasks = {0};
-  cfg.demos = 1;
-  cfg.render_res = 16;
-  cfg.image_size = 16;
+  train::DataConfig cfg = one_demo(dir, "so100", "so100_block", "auto");
   train::ensure_dataset(cfg, "test");
   EXPECT_TRUE(fs::exists(fs::path(cfg.path) / "meta" / "info.json"));
   auto eps = train::load_episodes(cfg);
