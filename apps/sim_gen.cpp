@@ -111,7 +111,7 @@ RYNN_COMMAND(
       int total_ok = 0, total_tries = 0;
       for (int id : ids) {
         auto env = sim::Env::make(suite, id, dry ? 0 : res);
-        if (args.has("--shared-layouts")) env->share_demo_layouts(sim::suite_tasks(suite)[0].seed);
+        if (args.has("--shared-layouts")) env->share_demo_layouts();
         const auto& info = env->info();
         std::vector<data::Episode> eps;
         int tries = 0, ok = 0;

@@ -34,7 +34,6 @@ std::unique_ptr<Env> Env::make(const std::string& suite, int task, int res) {
 }
 
 Env::Env(TaskDef def, int id, int res) : def_(std::move(def)), res_(res) {
-  demo_seed_ = def_.seed;
   info_ = {def_.suite, def_.name, def_.instruction, id, def_.max_steps,
            def_.robot == Robot::kPanda ? 7 : so100::kJoints};
   xml_ = scene_xml(def_, res_ > 0 ? res_ : 64);
@@ -78,7 +77,8 @@ double yaw_of_quat(const double* q) {
 }  // namespace
 
 void Env::layout(int init_index) {
-  const uint64_t seed = init_index >= kNumInitStates ? demo_seed_ : def_.seed;
+  const uint64_t seed =
+      init_index >= kNumInitStates && shared_demo_layouts_ ? suite_tasks(def_.suite)[0].seed : def_.seed;
   Rng rng(seed * 1000003ULL + static_cast<uint64_t>(init_index) * 7919ULL + 17);
   mjModel* m = m_.get();
   mjData* d = d_.get();

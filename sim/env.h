@@ -44,10 +44,10 @@ class Env {
   Observation reset(int init_index);                   // 0..49: the fixed evaluation initial states
   // Training demos: initial state 50 + k, drawn like the others but never one of the 50 evaluation states.
   Observation reset_demo(int k);
-  // Demo layouts (reset_demo) drawn from `seed` instead of the task's own seed: tasks of one scene given the same
-  // seed start demo k from the same layout, so their first frames differ by nothing and only the instruction
-  // tells them apart. The 50 evaluation states keep the task's seed.
-  void share_demo_layouts(uint64_t seed) { demo_seed_ = seed; }
+  // Demo layouts (reset_demo) drawn from one seed for the whole suite (its first task's) instead of the task's
+  // own: tasks of one scene start demo k from the same layout, so their first frames differ by nothing and only
+  // the instruction tells them apart. The 50 evaluation states keep the task's seed.
+  void share_demo_layouts() { shared_demo_layouts_ = true; }
   Observation step(const std::vector<float>& action);  // after divergence: no-op, returns the last obs
   Observation observe();                               // current observation (renders)
   bool success() const;
@@ -97,7 +97,7 @@ class Env {
   std::vector<double> so_target_;                // SO100: current joint targets
   int cam_front_ = -1, cam_wrist_ = -1, grip_site_ = -1;
   int t_ = 0, init_ = -1;
-  uint64_t demo_seed_ = 0;  // seed of the demo layouts (the task's seed unless share_demo_layouts)
+  bool shared_demo_layouts_ = false;
   bool diverged_ = false;
   Observation last_;
 };

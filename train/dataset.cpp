@@ -59,7 +59,7 @@ std::vector<DemoGenTaskResult> generate_demos(const std::string& out_dir, const 
   int64_t done = 0;
   for (auto id : ids) {
     auto env = sim::Env::make(opt.suite, (int)id, (int)opt.res);
-    if (opt.shared_layouts) env->share_demo_layouts(sim::suite_tasks(opt.suite)[0].seed);
+    if (opt.shared_layouts) env->share_demo_layouts();
     DemoGenTaskResult res;
     res.task = id;
     res.name = env->info().name;

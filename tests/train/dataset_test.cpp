@@ -140,6 +140,6 @@ TEST(GeneratedDemos, SharedLayoutsGiveTasksOfOneSceneTheSameStarts) {
   EXPECT_GE(count_equal(shared), 1);  // every demo whose attempt succeeded for both tasks (the expert rarely fails)
   EXPECT_EQ(count_equal(own), 0);
   auto a = sim::Env::make("goal", 2, 0), b = sim::Env::make("goal", 2, 0);
-  b->share_demo_layouts(12345);
+  b->share_demo_layouts();
   EXPECT_EQ(a->init_state(0), b->init_state(0));  // evaluation states keep the task's seed
 }
