@@ -105,12 +105,14 @@ int run(const std::vector<std::string>& argv) {
       summary["open_loop_l1"] = ol.contains("val") ? ol["val"]["l1"] : ol["train"]["l1"];
     }
   }
-  if (!a.has("--wm-only")) {
+  const int64_t trials = a.get_int("--trials", cfg.eval.trials);
+  if (trials < 0) throw_error("rynn eval: --trials must be >= 0 (0: no closed loop), got ", trials);
+  if (!a.has("--wm-only") && trials > 0) {
     std::string suite = a.get("--suite", cfg.eval.suite.empty() ? cfg.data.generate_suite : cfg.eval.suite);
     if (suite.empty()) throw_error("rynn eval: no suite (pass --suite or set eval.suite)");
     std::vector<int64_t> tasks = a.has("--tasks") ? parse_list(a.get("--tasks", "")) : (cfg.eval.tasks.empty() ? cfg.data.tasks : cfg.eval.tasks);
     eval::RolloutEvalOptions ro;
-    ro.trials = (int)a.get_int("--trials", cfg.eval.trials);
+    ro.trials = (int)trials;
     ro.wait_steps = (int)cfg.eval.wait_steps;
     ro.res = (int)cfg.data.render_res;
     ro.threads = (int)a.get_int("--threads", 2);
@@ -179,6 +181,7 @@ RYNN_COMMAND("eval", "evaluate a trained run: success rate, world-model metrics,
              "                 [--open-loop-stride 5] [--open-loop-until T] [--out DIR]\n"
              "Closed loop (LIBERO protocol): per task N trials from the fixed initial states, 10 wait steps, then\n"
              "the policy until success or the step limit; chunks execute open-loop (or re-plan every n steps).\n"
+             "--trials 0 skips the closed loop (an open-loop probe alone).\n"
              "World model: held-out episodes rolled out autoregressively with the true actions, compared with the\n"
              "truth and with the VQ reconstruction (PSNR, SSIM, lpips_proxy, fvd_proxy: proxies use a fixed filter\n"
              "bank, not published LPIPS/FVD). --blind blanks the instruction (the instruction-blind ablation).\n"

@@ -8,13 +8,13 @@
 
 namespace rynn {
 
-Progress::Progress(std::string label, int64_t total, double log_every_s)
-    : label_(std::move(label)), total_(total), tty_(::isatty(2)), log_every_s_(log_every_s) {
-  start_ = last_draw_ = std::chrono::steady_clock::now();
+Progress::Progress(std::string label, int64_t total, int64_t start, double log_every_s)
+    : label_(std::move(label)), total_(total), start_(start), done_(start), tty_(::isatty(2)), log_every_s_(log_every_s) {
+  t0_ = last_draw_ = std::chrono::steady_clock::now();
 }
 
 Progress::~Progress() {
-  if (!finished_ && done_ > 0) finish();
+  if (!finished_ && done_ > start_) finish();
 }
 
 std::string Progress::format_duration(double s) {
@@ -31,7 +31,6 @@ std::string Progress::format_duration(double s) {
 }
 
 void Progress::update(int64_t done, const std::string& status) {
-  if (start_done_ < 0) start_done_ = done_;  // resumed work: rate counts from here
   done_ = done;
   status_ = status;
   auto now = std::chrono::steady_clock::now();
@@ -45,13 +44,21 @@ void Progress::finish(const std::string& status) {
   draw(true);
 }
 
+std::string Progress::line(const std::string& label, int64_t done, int64_t total, int64_t start, double el, bool final,
+                           const std::string& status, const std::string& bar) {
+  double rate = el > 0 ? (done - start) / el : 0;
+  double eta = rate > 0 ? (total - done) / rate : -1;
+  double frac = total > 0 ? (double)done / total : 1.0;
+  char head[160];
+  std::snprintf(head, sizeof head, "%lld/%lld (%.0f%%) %.2f/s elapsed ", (long long)done, (long long)total, 100 * frac, rate);
+  return label + " " + bar + head + format_duration(el) + " ETA " + (final ? "0s" : format_duration(eta)) +
+         (status.empty() ? "" : "  ") + status;
+}
+
 void Progress::draw(bool final) {
   auto now = std::chrono::steady_clock::now();
   last_draw_ = now;
-  double el = std::chrono::duration<double>(now - start_).count();
-  int64_t base = start_done_ < 0 ? 0 : start_done_;
-  double rate = el > 0 ? (done_ - base) / el : 0;
-  double eta = rate > 0 ? (total_ - done_) / rate : -1;
+  double el = std::chrono::duration<double>(now - t0_).count();
   double frac = total_ > 0 ? (double)done_ / total_ : 1.0;
   std::string bar;
   if (tty_) {
@@ -63,10 +70,7 @@ void Progress::draw(bool final) {
     bar.append((size_t)(w - fill), '.');
     bar += "] ";
   }
-  std::fprintf(stderr, "%s%s %s%lld/%lld (%.0f%%) %.2f/s elapsed %s ETA %s%s%s", tty_ ? "\r\033[K" : "",
-               label_.c_str(), bar.c_str(), (long long)done_, (long long)total_, 100 * frac, rate,
-               format_duration(el).c_str(), final ? "0s" : format_duration(eta).c_str(),
-               status_.empty() ? "" : "  ", status_.c_str());
+  std::fprintf(stderr, "%s%s", tty_ ? "\r\033[K" : "", line(label_, done_, total_, start_, el, final, status_, bar).c_str());
   if (!tty_ || final) std::fprintf(stderr, "\n");
   std::fflush(stderr);
 }

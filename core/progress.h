@@ -10,21 +10,25 @@ namespace rynn {
 
 class Progress {
  public:
-  Progress(std::string label, int64_t total, double log_every_s = 10.0);
+  // `start`: units already done before this process began (a resumed run); rate and ETA count from there.
+  Progress(std::string label, int64_t total, int64_t start = 0, double log_every_s = 10.0);
   ~Progress();
   // Sets the count of finished units and an optional status text ("loss 2.31").
   void update(int64_t done, const std::string& status = "");
   void finish(const std::string& status = "");
   static std::string format_duration(double seconds);  // "1h02m", "3m05s", "12s"
+  // The line as drawn without a terminal: "train 1010/5000 (20%) 1.00/s elapsed 10s ETA 1h07m  loss 2.3".
+  static std::string line(const std::string& label, int64_t done, int64_t total, int64_t start, double elapsed_s,
+                          bool final, const std::string& status, const std::string& bar = "");
 
  private:
   void draw(bool final);
   std::string label_;
-  int64_t total_, done_ = 0, start_done_ = -1;
+  int64_t total_, start_, done_;
   std::string status_;
   bool tty_, finished_ = false;
   double log_every_s_;
-  std::chrono::steady_clock::time_point start_, last_draw_;
+  std::chrono::steady_clock::time_point t0_, last_draw_;
 };
 
 }  // namespace rynn

@@ -104,11 +104,12 @@ json report_json(const EvalReport& r) {
   const Overall o = overall(r);
   j["success_rate"] = o.tasks ? json(o.success_rate) : json(nullptr);
   j["hz"] = {{"policy", o.hz_policy}, {"total", o.hz_total}};
-  j["protocol"] = {{"trials", r.rollout.trials},
-                   {"first_init", r.rollout.first_init},
-                   {"wait_steps", r.rollout.wait_steps},
-                   {"res", r.rollout.res},
-                   {"ci", "95% Wilson score interval"}};
+  if (!r.suites.empty())  // (no closed loop, no protocol: --wm-only, --trials 0)
+    j["protocol"] = {{"trials", r.rollout.trials},
+                     {"first_init", r.rollout.first_init},
+                     {"wait_steps", r.rollout.wait_steps},
+                     {"res", r.rollout.res},
+                     {"ci", "95% Wilson score interval"}};
   json suites = json::object();
   for (const auto& s : r.suites) {
     json js;

@@ -212,7 +212,7 @@ TrainResult run_training(const RunConfig& cfg, const TrainOptions& opt) {
 
   std::ofstream metrics;
   if (dist.is_root()) metrics.open(run_dir / "metrics.jsonl", std::ios::app);
-  Progress bar("train " + cfg.name, cfg.train.steps);
+  Progress bar("train " + cfg.name, cfg.train.steps, start);
   TrainResult result;
   result.run_dir = run_dir.string();
   double loss_value = 0;

@@ -186,7 +186,7 @@ VqTrainResult train_vq(const RunConfig& cfg, const std::vector<data::Episode>& e
   }
   fs::create_directories(dir);
   std::ofstream log(fs::path(dir) / "vq_metrics.jsonl", start > 0 ? std::ios::app : std::ios::trunc);
-  Progress bar("tokenizer", vc.steps);
+  Progress bar("tokenizer", vc.steps, start);
   VqTrainResult res;
   res.dir = dir;
   const int64_t N = (int64_t)train.ptr.size();

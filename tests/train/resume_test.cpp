@@ -134,6 +134,16 @@ TEST(EvalCli, ReportHasTheOpenLoopActionErrorOfHeldOutAndTrainingEpisodes) {
             0);
   auto j0 = nlohmann::json::parse(std::ifstream(out / "report.json"));
   EXPECT_FALSE(j0.at("meta").contains("open_loop"));
+  EXPECT_TRUE(j0.at("success_rate").is_number());
+  // --trials 0: the open-loop probe alone, no closed loop in the report.
+  ASSERT_EQ(sh(bin() + " eval " + run.string() + " --policy-only --trials 0 --open-loop 1 --out " + out.string()), 0);
+  auto jt = nlohmann::json::parse(std::ifstream(out / "report.json"));
+  EXPECT_GT(jt.at("open_loop_l1").get<double>(), 0.0);
+  EXPECT_TRUE(jt.at("success_rate").is_null()) << jt.dump();
+  EXPECT_TRUE(jt.at("suites").empty()) << jt.dump();
+  EXPECT_FALSE(jt.contains("protocol")) << jt.dump();
+  EXPECT_TRUE(j0.contains("protocol"));
+  EXPECT_NE(sh(bin() + " eval " + run.string() + " --trials -1"), 0);
 }
 
 TEST(EvalCli, RunDirectoryWithoutCheckpointsIsOneClearError) {
