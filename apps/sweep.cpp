@@ -94,7 +94,7 @@ StepResult run_child(const std::vector<std::string>& args, const std::string& lo
 
 int run(const std::vector<std::string>& argv) {
   using namespace rynn;
-  app::Args a("sweep", argv, {}, {"--dry-run", "--no-eval", "--quiet"});
+  app::Args a("sweep", argv, {}, {"--dry-run", "--no-eval", "--quiet", "--table-only"});
   if (a.positional().empty()) throw_error("rynn sweep: missing SWEEP.yaml (see rynn sweep --help)");
   std::vector<std::string> cli(a.positional().begin() + 1, a.positional().end());
   train::SweepSpec spec = train::load_sweep(a.positional()[0], cli);
@@ -121,6 +121,7 @@ int run(const std::vector<std::string>& argv) {
     return 0;
   }
 
+  const bool table_only = a.has("--table-only");
   train::SweepHooks hooks;
   hooks.train = [&](const train::SweepRun& r, bool resume) {
     std::vector<std::string> args{"train", spec.base};
@@ -135,16 +136,19 @@ int run(const std::vector<std::string>& argv) {
   train::SweepOptions opt;
   opt.eval = !a.has("--no-eval");
   opt.quiet = a.has("--quiet");
+  opt.tables = dist.is_root();
   if (dist.world() > 1) opt.label = "sweep rank " + std::to_string(dist.rank());
   if (dist.is_root() && !opt.quiet)
     std::fprintf(stderr, "sweep %s: %zu runs into %s%s\n", spec.name.c_str(), spec.runs.size(), spec.dir.c_str(),
                  dist.world() > 1 ? (" over " + std::to_string(dist.world()) + " ranks").c_str() : "");
-  auto plan = train::schedule_sweep(spec, dist.world());
   std::vector<train::RunOutcome> done;
-  if (dist.is_root()) done = train::run_sweep(spec, plan.first, hooks, opt);
-  dist.barrier();
-  for (auto& o : train::run_sweep(spec, plan.per_rank[dist.rank()], hooks, opt)) done.push_back(o);
-  dist.barrier();
+  if (!table_only) {
+    auto plan = train::schedule_sweep(spec, dist.world());
+    if (dist.is_root()) done = train::run_sweep(spec, plan.first, hooks, opt);
+    dist.barrier();
+    for (auto& o : train::run_sweep(spec, plan.per_rank[dist.rank()], hooks, opt)) done.push_back(o);
+    dist.barrier();
+  }
   if (!dist.is_root()) return 0;
 
   auto rows = train::write_sweep_tables(spec);
@@ -158,6 +162,7 @@ int run(const std::vector<std::string>& argv) {
     runs.push_back(j);
     bad += !(row.status == "ok" || (row.status == "trained" && !opt.eval));
   }
+  if (table_only) bad = 0;  // the table of a sweep in progress: unfinished rows are expected
   std::string md = (fs::path(spec.dir) / "table.md").string(), csv = (fs::path(spec.dir) / "table.csv").string();
   if (!opt.quiet) std::fprintf(stderr, "sweep %s: wrote %s and %s\n", spec.name.c_str(), md.c_str(), csv.c_str());
   nlohmann::json j{{"sweep", spec.name}, {"dir", spec.dir}, {"table_md", md}, {"table_csv", csv}, {"failed", bad}, {"runs", runs}};
@@ -170,7 +175,7 @@ int run(const std::vector<std::string>& argv) {
 }
 
 RYNN_COMMAND("sweep", "train, evaluate and tabulate an ablation grid of run configs",
-             "usage: rynn sweep SWEEP.yaml [--dry-run] [--no-eval] [--quiet] [key.sub=value ...]\n"
+             "usage: rynn sweep SWEEP.yaml [--dry-run] [--no-eval] [--table-only] [--quiet] [key.sub=value ...]\n"
              "A sweep file names a base run config, a name and either a grid (cartesian product) or a list of runs:\n"
              "  base: ../small/spatial_continuous.yaml   # relative to the sweep file\n"
              "  name: wm_data                            # the sweep directory <out_dir>/<name>/\n"
@@ -188,6 +193,8 @@ RYNN_COMMAND("sweep", "train, evaluate and tabulate an ablation grid of run conf
              "key=value on the command line: name= and out_dir= set the sweep's; any other key is given to every run\n"
              "(after the file's overrides:); a key the sweep varies cannot be set this way.\n"
              "--dry-run lists the runs and their state (new, partial, trained, evaluated, stale) as JSON, doing nothing.\n"
+             "The tables are rewritten after every run; --table-only writes them from what is on disk (a stopped or\n"
+             "running sweep) without training or evaluating anything.\n"
              "--no-eval trains only. Runs go one after another; under `mpirun -np R rynn sweep ...` they are spread\n"
              "over the ranks (rank 0 first trains one run per distinct data set not yet on disk, so first-use data is\n"
              "made once, then rank r takes every R-th remaining run; every run is a single-process child); rank 0\n"

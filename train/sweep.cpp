@@ -339,6 +339,10 @@ std::vector<RunOutcome> run_sweep(const SweepSpec& spec, const std::vector<size_
     }
   };
   std::vector<RunOutcome> out;
+  auto finished = [&](const RunOutcome& o) {  // every way out of a run: record it, rewrite the tables
+    out.push_back(o);
+    if (opt.tables) write_sweep_tables(spec);
+  };
   for (size_t i = 0; i < which.size(); ++i) {
     const SweepRun& run = spec.runs.at(which[i]);
     const std::string tag = "[" + opt.label + " " + std::to_string(i + 1) + "/" + std::to_string(which.size()) + "] " + run.name;
@@ -347,7 +351,7 @@ std::vector<RunOutcome> run_sweep(const SweepSpec& spec, const std::vector<size_
     if (!st.mismatch.empty()) {
       log_line(opt, tag + ": not run: " + st.mismatch);
       o.train = "stale";
-      out.push_back(o);
+      finished(o);
       continue;
     }
     RunRecord rec = read_record(run.dir);
@@ -371,7 +375,7 @@ std::vector<RunOutcome> run_sweep(const SweepSpec& spec, const std::vector<size_
         write_record(run.dir, rec);
         log_line(opt, tag + ": FAILED: " + rec.message);
         o.train = "failed";
-        out.push_back(o);
+        finished(o);
         continue;
       }
       rec = RunRecord{};
@@ -411,7 +415,7 @@ std::vector<RunOutcome> run_sweep(const SweepSpec& spec, const std::vector<size_
     if (o.train == "skipped" && (o.eval == "skipped" || o.eval == "off"))
       log_line(opt, tag + ": skipped (finished at step " + std::to_string(st.step) +
                         (o.eval == "skipped" ? ", evaluated)" : ")"));
-    out.push_back(o);
+    finished(o);
   }
   return out;
 }

@@ -87,6 +87,7 @@ struct SweepOptions {
   bool eval = true;     // false: --no-eval
   bool quiet = false;   // no progress lines on stderr
   std::string label = "sweep";  // progress line prefix ("sweep rank 1" under MPI)
+  bool tables = false;  // rewrite table.{md,csv} after each run (one writer: the root rank), so a stopped sweep has them
 };
 struct RunOutcome {
   std::string run;

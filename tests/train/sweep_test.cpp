@@ -198,8 +198,10 @@ TEST(Sweep, FailedRunsAreReportedFinishedRunsSkippedStaleDirsLeftAlone) {
                                                       << 2.5 + r.cfg.sequence.chunk << "}\n";
     return {true, ""};
   };
+  std::vector<std::vector<std::string>> table_before_last;  // table.csv as the last run starts its evaluation
   h.eval = [&](const SweepRun& r) -> StepResult {
     ++evaluated;
+    if (r.cfg.sequence.chunk == 3 && fs::exists(fs::path(s.dir) / "table.csv")) table_before_last = read_csv(fs::path(s.dir) / "table.csv");
     nlohmann::json j{{"success_rate", 0.25 * r.cfg.sequence.chunk}, {"psnr", 20.0}, {"ssim", 0.5}, {"lpips_proxy", 0.1},
                      {"fvd_proxy", 3.0}, {"hz", {{"policy", 40.0}, {"total", 30.0}}}};
     std::ofstream(fs::path(r.dir) / "report.json") << j.dump();
@@ -207,7 +209,14 @@ TEST(Sweep, FailedRunsAreReportedFinishedRunsSkippedStaleDirsLeftAlone) {
   };
   SweepOptions opt;
   opt.quiet = true;
+  opt.tables = true;
   auto out = run_sweep(s, {0, 1, 2}, h, opt);
+  // The tables were rewritten after each run, the failed one too: as the last run is evaluated, the table holds
+  // the first two rows and the last one not yet.
+  ASSERT_EQ(table_before_last.size(), 4u);
+  EXPECT_EQ(table_before_last[1][2], "ok");
+  EXPECT_EQ(table_before_last[2][2], "failed: train: data.path: boom");
+  EXPECT_EQ(table_before_last[3][2], "not run");
   EXPECT_EQ(trained, 3);
   EXPECT_EQ(evaluated, 2);
   EXPECT_EQ(out[0].train, "trained");
@@ -321,6 +330,13 @@ TEST(SweepCli, TinySmokeTrainsEvaluatesTabulatesThenSkips) {
   EXPECT_EQ(slurp(dir / "table.csv"), before);
   j = nlohmann::json::parse(slurp(out));
   for (auto& r : j["runs"]) EXPECT_EQ(r["action"]["train"], "skipped");
+
+  // --table-only writes the same tables from the run directories alone.
+  fs::remove(dir / "table.csv");
+  rc = std::system((bin() + " sweep" + args + " --table-only > " + out + " 2> " + err).c_str());
+  ASSERT_EQ(rc, 0) << slurp(err);
+  EXPECT_EQ(slurp(dir / "table.csv"), before);
+  EXPECT_EQ(slurp(err).find("skipped"), std::string::npos) << slurp(err);
 
   // --dry-run reports the state without doing anything.
   rc = std::system((bin() + " sweep" + args + " --dry-run > " + out + " 2> " + err).c_str());
