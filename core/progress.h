@@ -17,7 +17,7 @@ class Progress {
   void update(int64_t done, const std::string& status = "");
   void finish(const std::string& status = "");
   static std::string format_duration(double seconds);  // "1h02m", "3m05s", "12s"
-  // The line as drawn without a terminal: "train 1010/5000 (20%) 1.00/s elapsed 10s ETA 1h07m  loss 2.3".
+  // The line as drawn without a terminal: "train 1010/5000 (20%) 1.00/s elapsed 10s ETA 1h06m  loss 2.3".
   static std::string line(const std::string& label, int64_t done, int64_t total, int64_t start, double elapsed_s,
                           bool final, const std::string& status, const std::string& bar = "");
 
