@@ -105,6 +105,7 @@ inline ModelSpec read_model_spec(const std::string& file, const std::vector<std:
   h.chunk = r.pos("sequence", "chunk", 5);
   h.action_dim = r.pos("model", "action_dim", 7);
   h.state_dim = r.get<bool>("model", "head_state", false) ? r.pos("model", "state_dim", 8) : 0;  // state_proj
+  h.text = r.get<bool>("model", "head_text", false);                                           // text_proj
 
   v.resolution = r.pos("data", "image_size", 64);
   v.channels = r.pos("vq", "channels", 64);

@@ -16,7 +16,7 @@ int64_t ActionHeadConfig::num_parameters() const {
   int64_t out_dim = query_per_scalar ? 1 : action_dim;
   int64_t mlp = 2 * d + (d * mlp_hidden + mlp_hidden) + mlp_blocks * (2 * mlp_hidden + mlp_hidden * mlp_hidden + mlp_hidden) +
                 2 * mlp_hidden + (mlp_hidden * out_dim + out_dim);
-  return (d_model * d + d) + (state_dim > 0 ? state_dim * d + d : 0) + num_queries() * d + layers * layer + mlp;
+  return (d_model * d + d) + (state_dim > 0 ? state_dim * d + d : 0) + (text ? d_model * d + d : 0) + num_queries() * d + layers * layer + mlp;
 }
 
 ActionHead::ActionHead(const ActionHeadConfig& c, Rng& rng)
@@ -26,6 +26,10 @@ ActionHead::ActionHead(const ActionHeadConfig& c, Rng& rng)
   if (c.state_dim > 0) {
     state_proj = std::make_unique<Linear>(c.state_dim, c.d_head, true, rng);
     register_module("state_proj", *state_proj);
+  }
+  if (c.text) {
+    text_proj = std::make_unique<Linear>(c.d_model, c.d_head, true, rng);
+    register_module("text_proj", *text_proj);
   }
   queries = register_parameter("queries", init_normal({c.num_queries(), c.d_head}, rng, 0.02f));
   for (int64_t i = 0; i < c.layers; ++i) {
@@ -45,7 +49,7 @@ Tensor ActionHead::padding_mask(const std::vector<int64_t>& prefix_len, int64_t 
 }
 
 Tensor ActionHead::forward(const Tensor& hidden, const std::vector<int64_t>& prefix_len, Rng& drop_rng,
-                           const Tensor& state) const {
+                           const Tensor& state, const Tensor& text) const {
   RYNN_CHECK(hidden.dim() == 3 && hidden.size(2) == cfg_.d_model && (int64_t)prefix_len.size() == hidden.size(0))
       << "action head: hidden " << to_string(hidden.shape()) << " with " << prefix_len.size() << " prefix lengths";
   int64_t B = hidden.size(0), T = hidden.size(1), Q = cfg_.num_queries();
@@ -56,8 +60,15 @@ Tensor ActionHead::forward(const Tensor& hidden, const std::vector<int64_t>& pre
   }
   RYNN_CHECK(state.defined() == (cfg_.state_dim > 0))
       << "action head: state_dim " << cfg_.state_dim << " but the state was " << (state.defined() ? "" : "not ") << "given";
+  RYNN_CHECK(text.defined() == cfg_.text)
+      << "action head: text " << (cfg_.text ? "on" : "off") << " but the pooled text was " << (text.defined() ? "" : "not ") << "given";
   Tensor ctx = in_proj.forward(slice(hidden, 1, 0, pmax));                      // (B, Pmax, d_head)
   Tensor q = add(Tensor::zeros({B, Q, cfg_.d_head}), queries);                    // (B, Q, d_head)
+  if (text.defined()) {
+    RYNN_CHECK(text.dim() == 2 && text.size(0) == B && text.size(1) == cfg_.d_model)
+        << "action head: text " << to_string(text.shape()) << ", expected (" << B << ", " << cfg_.d_model << ")";
+    q = add(q, reshape(text_proj->forward(text), {B, 1, cfg_.d_head}));          // + (B, 1, d_head)
+  }
   std::vector<Tensor> parts{ctx};
   if (state.defined()) {
     RYNN_CHECK(state.dim() == 2 && state.size(0) == B && state.size(1) == cfg_.state_dim)

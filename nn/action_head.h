@@ -9,6 +9,10 @@
 // context token, state_proj(state) (B, 1, d_head), placed between the context and the queries; the decoder still
 // sees the state as bin tokens. A small model trained from scratch reads the state bins imprecisely
 // (docs/RESULTS.md); this gives the head the numbers themselves, as ACT feeds its proprio.
+// Optional (text = true; not in the paper): the pooled instruction (B, d_model), the mean of the decoder states
+// over the prompt's text positions, enters as text_proj(text) (B, 1, d_head) added to every query. Through
+// attention alone a small model trained from scratch does not read the instruction (docs/RESULTS.md); this is
+// a direct path, as RT-1 conditions on its instruction embedding (FiLM).
 // Queries: one per chunk step (Q = K, each emits D values, ACT style) or one per action scalar (Q = K*D, each
 // emits 1 value, as the reference implementation).
 #include <memory>
@@ -35,6 +39,7 @@ struct ActionHeadConfig {
   int64_t mlp_hidden = 1024;
   int64_t mlp_blocks = 2;
   int64_t state_dim = 0;           // > 0: the normalised state is a context token (state_proj); 0: none
+  bool text = false;               // the pooled instruction is added to every query (text_proj)
   int64_t num_queries() const { return query_per_scalar ? chunk * action_dim : chunk; }
   int64_t num_parameters() const;
 };
@@ -43,9 +48,9 @@ class ActionHead : public Module {
  public:
   ActionHead(const ActionHeadConfig& cfg, Rng& rng);
   // hidden (B, T, d_model); prefix_len: B values in [1, T]; state (B, state_dim) F32, given exactly when
-  // state_dim > 0. drop_rng drives dropout in training mode.
+  // state_dim > 0; text (B, d_model) F32, given exactly when cfg.text. drop_rng drives dropout in training mode.
   Tensor forward(const Tensor& hidden, const std::vector<int64_t>& prefix_len, Rng& drop_rng,
-                 const Tensor& state = Tensor()) const;  // (B, K, D)
+                 const Tensor& state = Tensor(), const Tensor& text = Tensor()) const;  // (B, K, D)
   // The (B, S, S) key-padding mask used above (S = max prefix + extra + Q): 1 where the key is a real context
   // token, the state token or a query (`extra` tokens after the padded context, always valid).
   static Tensor padding_mask(const std::vector<int64_t>& prefix_len, int64_t pmax, int64_t queries, int64_t extra = 0);
@@ -57,6 +62,7 @@ class ActionHead : public Module {
  public:
   Linear in_proj;
   std::unique_ptr<Linear> state_proj;  // state_dim -> d_head, when state_dim > 0
+  std::unique_ptr<Linear> text_proj;   // d_model -> d_head, when text
   Tensor queries;  // (Q, d_head)
   std::vector<std::unique_ptr<EncoderLayer>> layers;
   MlpResNet out;

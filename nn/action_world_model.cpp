@@ -3,6 +3,7 @@
 #include "core/check.h"
 #include "core/ops/elementwise.h"
 #include "core/ops/loss.h"
+#include "core/ops/matmul.h"
 #include "core/ops/shape_ops.h"
 
 namespace rynn::nn {
@@ -28,6 +29,30 @@ ActionWorldModel::ActionWorldModel(const ActionWorldModelConfig& c, Rng& rng) : 
     class_weights_ = Tensor::ones({c.decoder.vocab});
     for (int64_t i = c.image_id_lo; i < c.image_id_hi; ++i) class_weights_.data()[i] = c.image_class_weight;
   }
+}
+
+Tensor ActionWorldModel::text_pool_weights(const Tensor& ids, const std::vector<int64_t>& rows,
+                                           const std::vector<int64_t>& prefix_len, int64_t lo, int64_t hi) {
+  RYNN_CHECK(ids.dim() == 2 && rows.size() == prefix_len.size()) << "text pool: ids " << to_string(ids.shape());
+  const int64_t n = rows.size(), T = ids.size(1);
+  Tensor c = ids.contiguous();
+  Tensor w = Tensor::zeros({n, 1, T});
+  for (int64_t i = 0; i < n; ++i) {
+    RYNN_CHECK(rows[i] >= 0 && rows[i] < ids.size(0) && prefix_len[i] <= T) << "text pool: row " << rows[i];
+    const int64_t* id = c.data_i64() + rows[i] * T;
+    int64_t count = 0;
+    for (int64_t t = 0; t < prefix_len[i]; ++t) count += id[t] >= lo && id[t] < hi;
+    for (int64_t t = 0; t < prefix_len[i]; ++t)
+      if (id[t] >= lo && id[t] < hi) w.data()[i * T + t] = 1.0f / (float)count;
+  }
+  return w;
+}
+
+Tensor ActionWorldModel::head_text(const Tensor& ids, const std::vector<int64_t>& rows,
+                                   const std::vector<int64_t>& prefix_len, const Tensor& hidden) const {
+  if (!cfg_.head.text) return Tensor();
+  Tensor w = text_pool_weights(ids, rows, prefix_len, cfg_.text_id_lo, cfg_.text_id_hi);  // (n, 1, T)
+  return reshape(matmul(w, hidden), {(int64_t)rows.size(), hidden.size(2)});              // (n, d_model)
 }
 
 ActionWorldModelLosses ActionWorldModel::forward(const ActionWorldModelBatch& b, Rng& drop_rng) const {
@@ -84,7 +109,8 @@ ActionWorldModelLosses ActionWorldModel::forward(const ActionWorldModelBatch& b,
         RYNN_CHECK(b.state.defined()) << "action-world model: the head takes the state, but the batch has none";
         state = index_select(b.state, 0, idx);
       }
-      Tensor pred = action_head->forward(index_select(o.hidden, 0, idx), plen, drop_rng, state);
+      Tensor hidden = index_select(o.hidden, 0, idx);  // (n, T, d_model)
+      Tensor pred = action_head->forward(hidden, plen, drop_rng, state, head_text(b.ids, rows, plen, hidden));
       L.l1 = l1_loss(pred, index_select(b.actions, 0, idx));
       L.total = add(L.total, scale(L.l1, cfg_.alpha));
     }
@@ -96,7 +122,9 @@ Tensor ActionWorldModel::predict_actions(const Tensor& ids, const Tensor& mask, 
                                          Rng& rng, const Tensor& state) const {
   RYNN_CHECK(action_head) << "predict_actions: this model has no action head (use_head = false)";
   DecoderOutput o = decoder.forward(ids, mask, Tensor(), false);
-  return action_head->forward(o.hidden, prefix_len, rng, state);
+  std::vector<int64_t> rows(ids.size(0));
+  for (size_t i = 0; i < rows.size(); ++i) rows[i] = (int64_t)i;
+  return action_head->forward(o.hidden, prefix_len, rng, state, head_text(ids, rows, prefix_len, o.hidden));
 }
 
 }  // namespace rynn::nn

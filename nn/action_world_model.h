@@ -20,6 +20,7 @@ struct ActionWorldModelConfig {
   float z_loss = 1e-5f;
   float image_class_weight = 0.04f;  // CE class weight on image-code ids (reference); 1 elsewhere
   int64_t image_id_lo = 0, image_id_hi = 0;  // image-code ids [lo, hi); empty range: no class weights
+  int64_t text_id_lo = 0, text_id_hi = 0;    // text ids [lo, hi): the prompt positions pooled for a head with text
 };
 
 // Labels are aligned with ids (HF convention): labels[b][t] is the target of the logits at t-1.
@@ -48,10 +49,18 @@ class ActionWorldModel : public Module {
   Tensor predict_actions(const Tensor& ids, const Tensor& mask, const std::vector<int64_t>& prefix_len, Rng& rng,
                          const Tensor& state = Tensor()) const;
   const ActionWorldModelConfig& config() const { return cfg_; }
+  // Weights (n, 1, T) that average the decoder states over the text positions of each row's prefix: 1 / count at
+  // positions t < prefix_len[i] with ids[rows[i], t] in [lo, hi), 0 elsewhere (a row without text: all 0).
+  // ids (B, T) I64; rows and prefix_len: n entries.
+  static Tensor text_pool_weights(const Tensor& ids, const std::vector<int64_t>& rows,
+                                  const std::vector<int64_t>& prefix_len, int64_t lo, int64_t hi);
 
  private:
   ActionWorldModelConfig cfg_;
   Tensor class_weights_;
+  // The pooled text (n, d_model) of the selected rows for a head with text, else undefined; hidden (n, T, d).
+  Tensor head_text(const Tensor& ids, const std::vector<int64_t>& rows, const std::vector<int64_t>& prefix_len,
+                   const Tensor& hidden) const;
 
  public:
   Decoder decoder;  // its parameters keep the HF names ("model.*", "lm_head.*")

@@ -75,6 +75,9 @@ void ModelConfig::visit(ConfigVisitor& v) {
   v.field("head_state", head_state,
           "the Action Transformer also gets the normalised robot state as one context token (not in the paper; "
           "needs sequence.state)");
+  v.field("head_text", head_text,
+          "the Action Transformer's queries also get the instruction: the mean of the decoder states over the "
+          "prompt's text tokens, projected and added to every query (not in the paper)");
 }
 
 void OptimConfig::visit(ConfigVisitor& v) {

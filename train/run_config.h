@@ -77,6 +77,7 @@ struct ModelConfig {
   std::string head_queries = "per_step";  // per_step (ACT) | per_scalar (reference)
   std::string embed_init = "random";      // random | structured (train/embed_init.h: codebook / bin features)
   bool head_state = false;                // the Action Transformer also gets the normalised state (not in the paper)
+  bool head_text = false;                 // ... and the pooled instruction, added to its queries (not in the paper)
   double dropout = 0.0;
   void visit(ConfigVisitor& v);
 };

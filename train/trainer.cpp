@@ -46,6 +46,7 @@ nn::ActionWorldModelConfig model_config(const RunConfig& cfg, const tok::Vocab& 
   m.head.query_per_scalar = cfg.model.head_queries == "per_scalar";
   m.head.mlp_hidden = cfg.model.head_d;
   m.head.state_dim = cfg.model.head_state ? state_dim : 0;
+  m.head.text = cfg.model.head_text;
   m.use_head = true;
   m.alpha = (float)cfg.model.alpha;
   m.z_loss = (float)cfg.model.z_loss;
@@ -53,6 +54,9 @@ nn::ActionWorldModelConfig model_config(const RunConfig& cfg, const tok::Vocab& 
   const auto& r = vocab.range(tok::RangeKind::kImageCode);
   m.image_id_lo = r.begin;
   m.image_id_hi = r.end;
+  const auto& t = vocab.range(tok::RangeKind::kText);
+  m.text_id_lo = t.begin;
+  m.text_id_hi = t.end;
   return m;
 }
 

@@ -218,3 +218,30 @@ TEST(TrainCli, HeadStateRunTrainsAndActs) {
   std::string err((std::istreambuf_iterator<char>(in)), {});
   EXPECT_NE(err.find("model.head_state needs sequence.state"), std::string::npos) << err;
 }
+
+// model.head_text: the Action Transformer's queries get the pooled instruction. A run trains with it, its
+// checkpoint holds action_head.text_proj, rynn eval acts with it (a head with the text path that gets no pooled
+// text is an error), and `rynn model info` counts d_model * head_d + head_d = (64 + 1) * 32 more parameters.
+TEST(TrainCli, HeadTextRunTrainsAndActs) {
+  ASSERT_TRUE(fs::exists(work() / "runs" / "straight" / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
+  const std::string cfg = src() + "/configs/tiny.yaml";
+  ASSERT_EQ(sh(bin() + " train " + cfg + common() + " name=head_text model.head_text=true train.steps=4 train.ckpt_every=4"), 0);
+  fs::path run = work() / "runs" / "head_text";
+  EXPECT_NE(weight_names(run).find("action_head.text_proj.weight"), std::string::npos);
+  EXPECT_EQ(weight_names(work() / "runs" / "straight").find("text_proj"), std::string::npos);
+  fs::path out = work() / "eval_head_text";
+  ASSERT_EQ(sh(bin() + " eval " + run.string() + " --policy-only --tasks 0 --trials 1 --videos 0 --threads 1 --open-loop 1 --out " +
+               out.string()),
+            0);
+  auto j = nlohmann::json::parse(std::ifstream(out / "report.json"));
+  EXPECT_GT(j.at("open_loop_l1").get<double>(), 0.0);
+  EXPECT_TRUE(j.at("success_rate").is_number());
+  auto head_params = [&](const fs::path& r) {
+    fs::path o = work() / ("info_text_" + r.filename().string() + ".json");
+    EXPECT_EQ(std::system((bin() + " model info " + (r / "config.yaml").string() + " model.vocab=1000 > " + o.string() +
+                           " 2> /dev/null").c_str()),
+              0);
+    return nlohmann::json::parse(std::ifstream(o)).at("params").at("action_head").get<int64_t>();
+  };
+  EXPECT_EQ(head_params(run) - head_params(work() / "runs" / "straight"), (64 + 1) * 32);
+}
