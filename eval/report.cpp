@@ -220,18 +220,20 @@ std::string report_markdown(const EvalReport& r) {
   }
   if (r.meta.contains("open_loop") && r.meta["open_loop"].is_object() && !r.meta["open_loop"].empty()) {
     // Written by rynn eval (train::open_loop_json):
-    // {"val"|"train": {stride, chunks, l1, l1_first, l1_per_dim, gripper_agree}}.
+    // {"val"|"train": {stride, chunks, l1, l1_first, l1_per_dim, gripper_agree, median_trajectory: {l1, l1_first}}}.
     // Every split is compared at the same stride.
     const int64_t stride = r.meta["open_loop"].begin()->value("stride", (int64_t)0);
     md << "## Open-loop actions\n\nThe predicted chunk from recorded observations against the recorded chunk, "
-       << "every " << stride << "th step; mean |error| in normalised [-1, 1] units.\n\n"
-       << "| episodes | chunks | L1 (all) | L1 (first action) | L1 per dim | gripper sign agrees |\n|---|---|---|---|---|---|\n";
+       << "every " << stride << "th step; mean |error| in normalised [-1, 1] units. The median trajectory of the "
+       << "training episodes, blind to every observation, is the floor a policy must beat.\n\n"
+       << "| episodes | chunks | L1 (all) | L1 (first action) | L1 per dim | gripper sign agrees | median trajectory L1 |\n"
+       << "|---|---|---|---|---|---|---|\n";
     for (auto& [name, v] : r.meta["open_loop"].items()) {
       std::string dims;
       for (const auto& d : v.value("l1_per_dim", nlohmann::json::array())) dims += (dims.empty() ? "" : " ") + num(d.get<double>(), "%.3f");
       md << "| " << name << " | " << v.value("chunks", 0) << " | " << num(v.value("l1", 0.0), "%.4f") << " | "
          << num(v.value("l1_first", 0.0), "%.4f") << " | " << dims << " | " << num(100 * v.value("gripper_agree", 0.0), "%.1f")
-         << "% |\n";
+         << "% | " << (v.contains("median_trajectory") ? num(v["median_trajectory"].value("l1", 0.0), "%.4f") : std::string("-")) << " |\n";
     }
     md << "\n";
   }

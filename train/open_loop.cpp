@@ -20,9 +20,13 @@ sim::Observation observation_at(const data::Episode& e, int64_t t, bool wrist) {
   return o;
 }
 
-OpenLoopStats open_loop_error(const std::vector<data::Episode>& eps, const std::vector<int64_t>& ids,
-                              const tok::BinTokenizer& bins, const OpenLoopOptions& opt,
-                              const std::function<ChunkPredictor(const data::Episode&)>& make) {
+namespace {
+
+// The comparison behind both errors: chunk_at(e, t) is the K x D raw chunk predicted for step t of episode e.
+using ChunkAt = std::function<std::vector<std::vector<float>>(const data::Episode&, int64_t)>;
+
+OpenLoopStats compare_chunks(const std::vector<data::Episode>& eps, const std::vector<int64_t>& ids,
+                             const tok::BinTokenizer& bins, const OpenLoopOptions& opt, const ChunkAt& chunk_at) {
   RYNN_CHECK(opt.stride >= 1 && opt.chunk >= 1 && opt.history >= 1 && opt.until >= 0)
       << "stride " << opt.stride << ", chunk " << opt.chunk << ", history " << opt.history << ", until " << opt.until;
   const int D = bins.dim();
@@ -36,9 +40,7 @@ OpenLoopStats open_loop_error(const std::vector<data::Episode>& eps, const std::
     const data::Episode& e = eps.at(id);
     RYNN_CHECK(e.action_dim == D) << "episode " << id << ": action_dim " << e.action_dim << ", the statistics' " << D;
     for (int64_t t = 0; t + K <= e.length && (opt.until == 0 || t < opt.until); t += opt.stride) {
-      ChunkPredictor p = make(e);
-      std::vector<std::vector<float>> pred;
-      for (int64_t u = std::max<int64_t>(0, t - opt.history + 1); u <= t; ++u) pred = p(observation_at(e, u, opt.wrist));
+      std::vector<std::vector<float>> pred = chunk_at(e, t);
       RYNN_CHECK((int64_t)pred.size() == K) << "chunk of " << pred.size() << ", expected " << K;
       for (int64_t k = 0; k < K; ++k) {
         RYNN_CHECK((int)pred[k].size() == D) << "action of " << pred[k].size() << " values, expected " << D;
@@ -59,6 +61,49 @@ OpenLoopStats open_loop_error(const std::vector<data::Episode>& eps, const std::
   s.l1_first = first / double(s.chunks * D);
   s.gripper_agree = D == 7 ? agree / double(s.chunks * K) : 0.0;
   return s;
+}
+
+}  // namespace
+
+OpenLoopStats open_loop_error(const std::vector<data::Episode>& eps, const std::vector<int64_t>& ids,
+                              const tok::BinTokenizer& bins, const OpenLoopOptions& opt,
+                              const std::function<ChunkPredictor(const data::Episode&)>& make) {
+  return compare_chunks(eps, ids, bins, opt, [&](const data::Episode& e, int64_t t) {
+    ChunkPredictor p = make(e);
+    std::vector<std::vector<float>> pred;
+    for (int64_t u = std::max<int64_t>(0, t - opt.history + 1); u <= t; ++u) pred = p(observation_at(e, u, opt.wrist));
+    return pred;
+  });
+}
+
+OpenLoopStats median_trajectory_error(const std::vector<data::Episode>& eps, const std::vector<int64_t>& reference,
+                                    const std::vector<int64_t>& ids, const tok::BinTokenizer& bins,
+                                    const OpenLoopOptions& opt) {
+  RYNN_CHECK(!reference.empty()) << "median trajectory: no reference episodes";
+  const int D = bins.dim();
+  int64_t longest = 0;
+  for (int64_t r : reference) longest = std::max(longest, eps.at(r).length);
+  // median[t * D + d] over the reference episodes that reach step t (normalised units)
+  std::vector<double> median((size_t)longest * D);
+  std::vector<double> v;
+  for (int64_t t = 0; t < longest; ++t)
+    for (int d = 0; d < D; ++d) {
+      v.clear();
+      for (int64_t r : reference) {
+        const data::Episode& e = eps.at(r);
+        if (t < e.length) v.push_back(bins.normalise(e.actions[t * D + d], d));
+      }
+      std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+      double m = v[v.size() / 2];
+      if (v.size() % 2 == 0) m = (m + *std::max_element(v.begin(), v.begin() + v.size() / 2)) / 2;
+      median[t * D + d] = m;
+    }
+  return compare_chunks(eps, ids, bins, opt, [&](const data::Episode&, int64_t t) {
+    std::vector<std::vector<float>> chunk(opt.chunk, std::vector<float>(D));
+    for (int64_t k = 0; k < opt.chunk; ++k)
+      for (int d = 0; d < D; ++d) chunk[k][d] = (float)bins.unnormalise(median[std::min(t + k, longest - 1) * D + d], d);
+    return chunk;
+  });
 }
 
 OpenLoopStats open_loop_actions(const LoadedRun& run, const std::vector<data::Episode>& eps,

@@ -49,6 +49,14 @@ OpenLoopStats open_loop_error(const std::vector<data::Episode>& eps, const std::
                               const tok::BinTokenizer& bins, const OpenLoopOptions& opt,
                               const std::function<ChunkPredictor(const data::Episode&)>& make);
 
+// The same comparison for a predictor that sees nothing: at step t of any episode it emits, per chunk step k and
+// dim d, the median over the `reference` episodes (the training split) of their normalised action t+k (episodes
+// too short for t+k left out; none left: the last step any has). A policy whose error is no lower than this has
+// learnt the average trajectory only, neither the scene nor the instruction.
+OpenLoopStats median_trajectory_error(const std::vector<data::Episode>& eps, const std::vector<int64_t>& reference,
+                                    const std::vector<int64_t>& ids, const tok::BinTokenizer& bins,
+                                    const OpenLoopOptions& opt);
+
 // A trained run's policy (opt: its head and blind setting; replan is not used), K, M and wrist of its config.
 OpenLoopStats open_loop_actions(const LoadedRun& run, const std::vector<data::Episode>& eps,
                                 const std::vector<int64_t>& ids, int64_t stride, const ModelPolicyOptions& opt = {},

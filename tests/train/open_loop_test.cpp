@@ -193,3 +193,52 @@ TEST(OpenLoop, EpisodesAreSpreadOverInstructionsInTurn) {
 }
 
 }  // namespace
+
+// The median trajectory: with three reference episodes whose actions at each step are a, a + 0.1 and a + 0.5
+// (dims 1-5), the median is a + 0.1, so on an episode recorded with a its error is 0.1 in those dims; on the
+// middle episode itself it is 0. Dim 0 (normalised range 3 wide) and the gripper agree everywhere. A reference
+// shorter than the compared chunk leaves the median of the others there.
+TEST(OpenLoop, MedianTrajectoryIsTheObservationBlindFloor) {
+  auto shifted = [](int64_t T, float by) {
+    data::Episode e = episode(T);
+    for (int64_t t = 0; t < T; ++t)
+      for (int d = 1; d < kD - 1; ++d) e.actions[t * kD + d] += by;
+    return e;
+  };
+  std::vector<data::Episode> eps{episode(10), shifted(10, 0.1f), shifted(10, 0.5f), shifted(4, 0.5f)};
+  train::OpenLoopOptions o;
+  o.chunk = 3;
+  o.stride = 2;  // t = 0, 2, 4, 6
+  auto b = bins();
+  auto s = train::median_trajectory_error(eps, {0, 1, 2}, {0}, b, o);
+  ASSERT_EQ(s.chunks, 4);
+  // Normalised units equal raw ones in dims 1-5 (range [-1, 1]); clipping: sin + 0.5 can exceed 1, so compare
+  // against the normalised values computed here.
+  double want = 0;
+  for (int64_t t : {0, 2, 4, 6})
+    for (int64_t k = 0; k < 3; ++k)
+      for (int d = 1; d < kD - 1; ++d) {
+        const double x = eps[0].actions[(t + k) * kD + d];
+        want += std::abs(b.normalise(x + 0.1f, d) - b.normalise(x, d));
+      }
+  want /= 4 * 3 * kD;
+  EXPECT_NEAR(s.l1, want, 1e-5);
+  EXPECT_GT(s.l1, 0.05);
+  EXPECT_NEAR(s.gripper_agree, 1.0, 1e-12);
+  EXPECT_NEAR(train::median_trajectory_error(eps, {0, 1, 2}, {1}, b, o).l1, 0.0, 1e-6);
+  // Episode 3 (4 steps) joins the reference: for t < 4 the median of {a, a+0.1, a+0.5, a+0.5} is a + 0.3; later
+  // steps have the three long episodes only (a + 0.1). Against episode 1 (a + 0.1): 0.2 at t < 4 where unclipped.
+  auto with_short = train::median_trajectory_error(eps, {0, 1, 2, 3}, {1}, b, o);
+  EXPECT_GT(with_short.l1, 0.0);
+  double want1 = 0;
+  for (int64_t t : {0, 2, 4, 6})
+    for (int64_t k = 0; k < 3; ++k)
+      if (t + k < 4)
+        for (int d = 1; d < kD - 1; ++d) {
+          const double x = eps[0].actions[(t + k) * kD + d];
+          const double med = (b.normalise(x + 0.1f, d) + b.normalise(x + 0.5f, d)) / 2;
+          want1 += std::abs(med - b.normalise(x + 0.1f, d));
+        }
+  EXPECT_NEAR(with_short.l1, want1 / (4 * 3 * kD), 1e-5);
+  EXPECT_ANY_THROW(train::median_trajectory_error(eps, {}, {0}, b, o));
+}

@@ -119,6 +119,11 @@ TEST(EvalCli, ReportHasTheOpenLoopActionErrorOfHeldOutAndTrainingEpisodes) {
     EXPECT_GT(s.at("l1").get<double>(), 0.0) << split;  // a 20-step model does not reproduce its demos
     EXPECT_GE(s.at("gripper_agree").get<double>(), 0.0);
     EXPECT_LE(s.at("gripper_agree").get<double>(), 1.0);
+    // The observation-blind floor on the same chunks (its own unit test checks the values).
+    const double floor = s.at("median_trajectory").at("l1").get<double>();
+    EXPECT_GT(floor, 0.0) << split;
+    EXPECT_LE(floor, 2.0) << split;
+    EXPECT_NE(floor, s.at("l1").get<double>()) << split;
     for (const auto& e : s.at("episodes")) {
       EXPECT_EQ(std::count(seen.begin(), seen.end(), e.get<int64_t>()), 0) << "episode " << e << " in both splits";
       seen.push_back(e.get<int64_t>());
@@ -128,6 +133,7 @@ TEST(EvalCli, ReportHasTheOpenLoopActionErrorOfHeldOutAndTrainingEpisodes) {
   std::ifstream md(out / "report.md");
   std::string text((std::istreambuf_iterator<char>(md)), {});
   EXPECT_NE(text.find("## Open-loop actions"), std::string::npos);
+  EXPECT_NE(text.find("median trajectory L1"), std::string::npos);
   EXPECT_NE(text.find("recorded chunk, every 5th step;"), std::string::npos) << text;
   ASSERT_EQ(sh(bin() + " eval " + run.string() + " --policy-only --tasks 0 --trials 1 --videos 0 --threads 1 --open-loop 0 --out " +
                out.string()),
