@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "core/autograd.h"
 #include "core/check.h"
@@ -144,4 +146,76 @@ TEST(ActionWorldModelText, PredictActionsFeedsTheHeadTheMeanStateOfTheTextTokens
     d_wrong += std::abs(y.data()[i] - wrong.data()[i]);
   }
   EXPECT_GT(d_wrong, 1e-3f);
+}
+
+namespace {
+
+// A tiny action-world model trained on prompts [bos, 12, 13, X, 14, 40 random "image" ids] whose chunk is +c for
+// X = 15 and -c for X = 16: only one text token tells the two apart, among many that vary at random. Returns the
+// L1 of the last 20 steps.
+float fit_one_token(bool text, int steps, float noise = 0.0f) {
+  ActionWorldModelConfig c;
+  c.decoder.vocab = 64;
+  c.decoder.d_model = 16;
+  c.decoder.layers = 2;
+  c.decoder.heads = 2;
+  c.decoder.ffn = 32;
+  c.head = small_head(text);
+  c.head.d_model = 16;
+  c.text_id_lo = 10;
+  c.text_id_hi = 20;
+  Rng rng(7);
+  ActionWorldModel m(c, rng);
+  m.train();
+  const int64_t B = 8, T = 45;
+  const float cv[6] = {0.6f, -0.3f, 0.5f, 0.2f, 0.7f, -0.4f};
+  AdamWConfig oc;
+  oc.weight_decay = 0.0f;
+  AdamW opt({ParamGroup{m.parameters(), 0.0f, 1.0f}}, oc);
+  Tensor mask = Tensor::from_u8(std::vector<uint8_t>(B * T * T, 0), {B, T, T});
+  for (int64_t b = 0; b < B; ++b)
+    for (int64_t i = 0; i < T; ++i)
+      for (int64_t j = 0; j <= i; ++j) mask.data_u8()[(b * T + i) * T + j] = 1;
+  double tail = 0;
+  for (int s = 0; s < steps; ++s) {
+    std::vector<int64_t> ids(B * T);
+    std::vector<float> target(B * 6);
+    for (int64_t b = 0; b < B; ++b) {
+      const bool plus = (b + s) % 2 == 0;
+      const int64_t head[5] = {1, 12, 13, plus ? 15 : 16, 14};
+      for (int64_t t = 0; t < T; ++t) ids[b * T + t] = t < 5 ? head[t] : 30 + (int64_t)(rng.uniform() * 34) % 34;
+      for (int i = 0; i < 6; ++i) target[b * 6 + i] = (plus ? 1.0f : -1.0f) * cv[i] + noise * (float)rng.uniform(-1, 1);
+    }
+    ActionWorldModelBatch batch;
+    batch.ids = Tensor::from_i64(ids, {B, T});
+    batch.labels = Tensor::from_i64(std::vector<int64_t>(B * T, -100), {B, T});
+    batch.loss_kind = Tensor::from_i64(std::vector<int64_t>(B * T, 0), {B, T});
+    batch.mask = mask;
+    batch.prefix_len.assign(B, T);
+    batch.actions = Tensor::from(target, {B, 2, 3});
+    opt.zero_grad();
+    auto L = m.forward(batch, rng);
+    L.total.backward();
+    opt.step(2e-3f);
+    if (s >= steps - 20) tail += L.l1.item() / 20;
+  }
+  return (float)tail;
+}
+
+}  // namespace
+
+// The whole path, decoder and head, learns a chunk that one text token decides (the constant floor is 0.45): with
+// the pooled-text path, and through the head's attention alone. RYNN_TEXT_NOISE_SWEEP=1 also prints the same fit
+// with uniform noise of half-width 0.5 and 1 added to the targets (best possible L1: 0.25 and 0.5), a diagnostic
+// quoted in docs/RESULTS.md.
+TEST(ActionWorldModelText, LearnsAChunkThatOneTextTokenDecides) {
+  const float with = fit_one_token(true, 300), without = fit_one_token(false, 300);
+  std::printf("L1 of the last 20 of 300 steps: with the text path %.4f, without %.4f (floor 0.45)\n", with, without);
+  EXPECT_LT(with, 0.1f);
+  EXPECT_LT(without, 0.1f);
+  if (std::getenv("RYNN_TEXT_NOISE_SWEEP"))
+    for (float noise : {0.5f, 1.0f})
+      for (int steps : {300, 1000})
+        std::printf("noise %.1f, %d steps: with %.4f, without %.4f\n", noise, steps, fit_one_token(true, steps, noise),
+                    fit_one_token(false, steps, noise));
 }
