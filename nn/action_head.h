@@ -10,9 +10,9 @@
 // sees the state as bin tokens. A small model trained from scratch reads the state bins imprecisely
 // (docs/RESULTS.md); this gives the head the numbers themselves, as ACT feeds its proprio.
 // Optional (text = true; not in the paper): the pooled instruction (B, d_model), the mean of the decoder states
-// over the prompt's text positions, enters as text_proj(text) (B, 1, d_head) added to every query. Through
-// attention alone a small model trained from scratch does not read the instruction (docs/RESULTS.md); this is
-// a direct path, as RT-1 conditions on its instruction embedding (FiLM).
+// over the prompt's text positions, enters as text_proj(text) (B, 1, d_head) added to every query: a direct
+// path to the instruction, as RT-1 conditions on its instruction embedding (FiLM). Through attention alone the
+// small benchmark's model did not read the instruction; with this path it did not either (docs/RESULTS.md).
 // Queries: one per chunk step (Q = K, each emits D values, ACT style) or one per action scalar (Q = K*D, each
 // emits 1 value, as the reference implementation).
 #include <memory>

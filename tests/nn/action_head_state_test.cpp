@@ -9,27 +9,14 @@
 #include "core/ops/loss.h"
 #include "core/optim.h"
 #include "nn/action_head.h"
+#include "tests/nn/small_head.h"
 
 using namespace rynn;
 using namespace rynn::nn;
 
 namespace {
 
-ActionHeadConfig small_head(int64_t state_dim) {
-  ActionHeadConfig c;
-  c.d_model = 12;
-  c.d_head = 16;
-  c.layers = 1;
-  c.heads = 2;
-  c.ffn = 32;
-  c.dropout = 0.0f;
-  c.chunk = 2;
-  c.action_dim = 3;
-  c.query_per_scalar = false;
-  c.mlp_hidden = 32;
-  c.state_dim = state_dim;
-  return c;
-}
+using test::small_head;
 
 // Trains a head for `steps` AdamW steps on one batch where every sample has the same decoder states but its own
 // state, and the target chunk is a function of the state alone; returns the final L1.

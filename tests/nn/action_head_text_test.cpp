@@ -13,27 +13,14 @@
 #include "core/optim.h"
 #include "nn/action_head.h"
 #include "nn/action_world_model.h"
+#include "tests/nn/small_head.h"
 
 using namespace rynn;
 using namespace rynn::nn;
 
 namespace {
 
-ActionHeadConfig small_head(bool text) {
-  ActionHeadConfig c;
-  c.d_model = 12;
-  c.d_head = 16;
-  c.layers = 1;
-  c.heads = 2;
-  c.ffn = 32;
-  c.dropout = 0.0f;
-  c.chunk = 2;
-  c.action_dim = 3;
-  c.query_per_scalar = false;
-  c.mlp_hidden = 32;
-  c.text = text;
-  return c;
-}
+ActionHeadConfig small_head(bool text) { return test::small_head(0, text); }
 
 // Two "instructions" (two pooled vectors) over the same decoder states; the target chunk is +c for the first and
 // -c for the second. Returns the L1 after `steps` AdamW steps on that batch.
@@ -113,15 +100,7 @@ TEST(ActionWorldModelText, PredictActionsFeedsTheHeadTheMeanStateOfTheTextTokens
   // A tiny model with the text path: its chunk equals the head run by hand on the decoder states with the mean
   // of the states at the two text positions (ids 12 and 17 in [10, 20)), and differs from the head given the
   // mean over all positions.
-  ActionWorldModelConfig c;
-  c.decoder.vocab = 64;
-  c.decoder.d_model = 12;
-  c.decoder.layers = 1;
-  c.decoder.heads = 2;
-  c.decoder.ffn = 24;
-  c.head = small_head(true);
-  c.text_id_lo = 10;
-  c.text_id_hi = 20;
+  ActionWorldModelConfig c = test::small_model(12, 1, true);
   Rng rng(5);
   ActionWorldModel m(c, rng);
   m.eval();
@@ -154,16 +133,7 @@ namespace {
 // X = 15 and -c for X = 16: only one text token tells the two apart, among many that vary at random. Returns the
 // L1 of the last 20 steps.
 float fit_one_token(bool text, int steps, float noise = 0.0f) {
-  ActionWorldModelConfig c;
-  c.decoder.vocab = 64;
-  c.decoder.d_model = 16;
-  c.decoder.layers = 2;
-  c.decoder.heads = 2;
-  c.decoder.ffn = 32;
-  c.head = small_head(text);
-  c.head.d_model = 16;
-  c.text_id_lo = 10;
-  c.text_id_hi = 20;
+  ActionWorldModelConfig c = test::small_model(16, 2, text);
   Rng rng(7);
   ActionWorldModel m(c, rng);
   m.train();
