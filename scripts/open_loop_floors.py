@@ -8,7 +8,7 @@ counted as in rynn), the error of predictors built from the run's training episo
   median_per_task  per step and instruction: knows the task, sees no frame;
   median_per_layout per step and layout (demo k of every task shares layout k): knows the scene, not the task.
 Test/analysis tool (Debian python3 with h5py, numpy); rynn does not need it.
-  /usr/bin/python3 scripts/analysis/open_loop_floors.py runs/_data/small_goal_t23_shared runs/exp/gs_text \
+  /usr/bin/python3 scripts/open_loop_floors.py runs/_data/small_goal_t23_shared runs/exp/gs_text \
       --train 0,20,1,21 --val 9,38,13,19
 """
 import argparse
