@@ -99,11 +99,8 @@ int run(const std::vector<std::string>& argv) {
         ol[name] = train::open_loop_json(train::open_loop_actions(run, episodes(), ids, ol_stride, {head, 0, a.has("--blind")}, ol_until));
         ol[name]["episodes"] = ids;
         // The floor a policy must beat: the training episodes' median trajectory, blind to every observation.
-        train::OpenLoopOptions mo;
-        mo.chunk = cfg.sequence.chunk;
-        mo.stride = ol_stride;
-        mo.until = ol_until;
-        auto mt = train::median_trajectory_error(episodes(), run.train_episodes, ids, *run.tok.action_bins, mo);
+        auto mt = train::median_trajectory_error(episodes(), run.train_episodes, ids, *run.tok.action_bins,
+                                                 train::open_loop_options(run, ol_stride, ol_until));
         ol[name]["median_trajectory"] = {{"l1", mt.l1}, {"l1_first", mt.l1_first}};
       }
     }

@@ -106,15 +106,20 @@ OpenLoopStats median_trajectory_error(const std::vector<data::Episode>& eps, con
   });
 }
 
-OpenLoopStats open_loop_actions(const LoadedRun& run, const std::vector<data::Episode>& eps,
-                                const std::vector<int64_t>& ids, int64_t stride, const ModelPolicyOptions& opt,
-                                int64_t until) {
+OpenLoopOptions open_loop_options(const LoadedRun& run, int64_t stride, int64_t until) {
   OpenLoopOptions o;
   o.until = until;
   o.chunk = run.cfg.sequence.chunk;
   o.history = run.cfg.sequence.history;
   o.stride = stride;
   o.wrist = run.cfg.sequence.wrist;
+  return o;
+}
+
+OpenLoopStats open_loop_actions(const LoadedRun& run, const std::vector<data::Episode>& eps,
+                                const std::vector<int64_t>& ids, int64_t stride, const ModelPolicyOptions& opt,
+                                int64_t until) {
+  const OpenLoopOptions o = open_loop_options(run, stride, until);
   return open_loop_error(eps, ids, *run.tok.action_bins, o, [&](const data::Episode& e) -> ChunkPredictor {
     auto p = std::make_shared<ModelPolicy>(run, e.instruction, opt);
     return [p](const sim::Observation& obs) { return p->predict_chunk(obs); };

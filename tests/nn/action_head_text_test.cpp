@@ -13,6 +13,7 @@
 #include "core/optim.h"
 #include "nn/action_head.h"
 #include "nn/action_world_model.h"
+#include "nn/attention_mask.h"
 #include "tests/nn/small_head.h"
 
 using namespace rynn;
@@ -142,10 +143,7 @@ float fit_one_token(bool text, int steps, float noise = 0.0f) {
   AdamWConfig oc;
   oc.weight_decay = 0.0f;
   AdamW opt({ParamGroup{m.parameters(), 0.0f, 1.0f}}, oc);
-  Tensor mask = Tensor::from_u8(std::vector<uint8_t>(B * T * T, 0), {B, T, T});
-  for (int64_t b = 0; b < B; ++b)
-    for (int64_t i = 0; i < T; ++i)
-      for (int64_t j = 0; j <= i; ++j) mask.data_u8()[(b * T + i) * T + j] = 1;
+  Tensor mask = causal_mask(B, T);
   double tail = 0;
   for (int s = 0; s < steps; ++s) {
     std::vector<int64_t> ids(B * T);

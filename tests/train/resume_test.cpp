@@ -187,6 +187,15 @@ static std::string weight_names(const fs::path& run) {
   return header;
 }
 
+// The Action Transformer's parameter count that `rynn model info` gives for a run's config.yaml.
+static int64_t head_params(const fs::path& run) {
+  fs::path o = work() / ("info_" + run.filename().string() + ".json");
+  EXPECT_EQ(std::system((bin() + " model info " + (run / "config.yaml").string() + " model.vocab=1000 > " + o.string() +
+                         " 2> /dev/null").c_str()),
+            0);
+  return nlohmann::json::parse(std::ifstream(o)).at("params").at("action_head").get<int64_t>();
+}
+
 // model.head_state: the Action Transformer gets the normalised state as a token. A run trains with it, its
 // checkpoint holds action_head.state_proj, and rynn eval acts with it (the policy passes the state: a head that
 // takes the state and gets none is an error). Without sequence.state it is one config error.
@@ -207,13 +216,6 @@ TEST(TrainCli, HeadStateRunTrainsAndActs) {
 
   // `rynn model info` reads a run's config.yaml (every key rynn train writes) and counts state_proj:
   // S * head_d + head_d = (8 + 1) * 32 more head parameters than the plain run (both tiny).
-  auto head_params = [&](const fs::path& r) {
-    fs::path o = work() / ("info_" + r.filename().string() + ".json");
-    EXPECT_EQ(std::system((bin() + " model info " + (r / "config.yaml").string() + " model.vocab=1000 > " + o.string() +
-                           " 2> /dev/null").c_str()),
-              0);
-    return nlohmann::json::parse(std::ifstream(o)).at("params").at("action_head").get<int64_t>();
-  };
   EXPECT_EQ(head_params(run) - head_params(work() / "runs" / "straight"), (8 + 1) * 32);
 
   std::string err_file = (work() / "err_head_state.txt").string();
@@ -242,12 +244,5 @@ TEST(TrainCli, HeadTextRunTrainsAndActs) {
   auto j = nlohmann::json::parse(std::ifstream(out / "report.json"));
   EXPECT_GT(j.at("open_loop_l1").get<double>(), 0.0);
   EXPECT_TRUE(j.at("success_rate").is_number());
-  auto head_params = [&](const fs::path& r) {
-    fs::path o = work() / ("info_text_" + r.filename().string() + ".json");
-    EXPECT_EQ(std::system((bin() + " model info " + (r / "config.yaml").string() + " model.vocab=1000 > " + o.string() +
-                           " 2> /dev/null").c_str()),
-              0);
-    return nlohmann::json::parse(std::ifstream(o)).at("params").at("action_head").get<int64_t>();
-  };
   EXPECT_EQ(head_params(run) - head_params(work() / "runs" / "straight"), (64 + 1) * 32);
 }
