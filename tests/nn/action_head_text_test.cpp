@@ -133,12 +133,29 @@ namespace {
 // A tiny action-world model trained on prompts [bos, 12, 13, X, 14, 40 random "image" ids] whose chunk is +c for
 // X = 15 and -c for X = 16: only one text token tells the two apart, among many that vary at random. Returns the
 // L1 of the last 20 steps.
-float fit_one_token(bool text, int steps, float noise = 0.0f) {
-  ActionWorldModelConfig c = test::small_model(16, 2, text);
+// Scale: the decoder width and depth, the prompt length T (5 text + T-5 image ids), the learning rate, and the
+// Action Transformer of the small benchmark (d_head 128, 2 layers, 4 heads, dropout 0.1) instead of the test's.
+struct FitScale {
+  int64_t d_model = 16, layers = 2, T = 45;
+  float lr = 2e-3f;
+  bool real_head = false;
+};
+
+float fit_one_token(bool text, int steps, float noise = 0.0f, FitScale sc = {}) {
+  ActionWorldModelConfig c = test::small_model(sc.d_model, sc.layers, text);
+  if (sc.real_head) {
+    c.decoder.heads = 8;
+    c.head.d_head = 128;
+    c.head.layers = 2;
+    c.head.heads = 4;
+    c.head.ffn = 512;
+    c.head.mlp_hidden = 128;
+    c.head.dropout = 0.1f;
+  }
   Rng rng(7);
   ActionWorldModel m(c, rng);
   m.train();
-  const int64_t B = 8, T = 45;
+  const int64_t B = 8, T = sc.T;
   const float cv[6] = {0.6f, -0.3f, 0.5f, 0.2f, 0.7f, -0.4f};
   AdamWConfig oc;
   oc.weight_decay = 0.0f;
@@ -164,7 +181,7 @@ float fit_one_token(bool text, int steps, float noise = 0.0f) {
     opt.zero_grad();
     auto L = m.forward(batch, rng);
     L.total.backward();
-    opt.step(2e-3f);
+    opt.step(sc.lr);
     if (s >= steps - 20) tail += L.l1.item() / 20;
   }
   return (float)tail;
@@ -175,7 +192,8 @@ float fit_one_token(bool text, int steps, float noise = 0.0f) {
 // The whole path, decoder and head, learns a chunk that one text token decides (the constant floor is 0.45): with
 // the pooled-text path, and through the head's attention alone. RYNN_TEXT_NOISE_SWEEP=1 also prints the same fit
 // with uniform noise of half-width 0.5 and 1 added to the targets (best possible L1: 0.25 and 0.5), a diagnostic
-// quoted in docs/RESULTS.md.
+// quoted in docs/RESULTS.md. RYNN_TEXT_SCALE_SWEEP=1 prints the fit at the small benchmark's width, depth, prompt
+// length and head, one change at a time (minutes).
 TEST(ActionWorldModelText, LearnsAChunkThatOneTextTokenDecides) {
   const float with = fit_one_token(true, 300), without = fit_one_token(false, 300);
   std::printf("L1 of the last 20 of 300 steps: with the text path %.4f, without %.4f (floor 0.45)\n", with, without);
@@ -186,4 +204,12 @@ TEST(ActionWorldModelText, LearnsAChunkThatOneTextTokenDecides) {
       for (int steps : {300, 1000})
         std::printf("noise %.1f, %d steps: with %.4f, without %.4f\n", noise, steps, fit_one_token(true, steps, noise),
                     fit_one_token(false, steps, noise));
+  if (std::getenv("RYNN_TEXT_SCALE_SWEEP"))  // toward the small benchmark's model, one change at a time
+    for (FitScale sc : {FitScale{16, 2, 300, 2e-3f, false}, FitScale{256, 6, 45, 5e-4f, false},
+                        FitScale{256, 6, 45, 5e-4f, true}, FitScale{256, 6, 300, 5e-4f, true}}) {
+      const float w = fit_one_token(true, 300, 0.0f, sc);
+      std::printf("d %lld, %lld layers, T %lld, lr %.0e, %s head, 300 steps: with the text path %.4f\n",
+                  (long long)sc.d_model, (long long)sc.layers, (long long)sc.T, sc.lr, sc.real_head ? "benchmark" : "test", w);
+      std::fflush(stdout);
+    }
 }
