@@ -134,7 +134,8 @@ namespace {
 // X = 15 and -c for X = 16: only one text token tells the two apart, among many that vary at random. Returns the
 // L1 of the last 20 steps.
 // Scale: the decoder width and depth, the prompt length T (5 text + T-5 image ids), the learning rate, and the
-// Action Transformer of the small benchmark (d_head 128, 2 layers, 4 heads, dropout 0.1) instead of the test's.
+// Action Transformer of the small benchmark (d_head 128, 2 layers, 4 heads, dropout 0.1; and 8 decoder heads)
+// instead of the test's.
 struct FitScale {
   int64_t d_model = 16, layers = 2, T = 45;
   float lr = 2e-3f;
