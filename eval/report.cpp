@@ -103,7 +103,9 @@ json report_json(const EvalReport& r) {
   j["meta"] = r.meta;
   const Overall o = overall(r);
   j["success_rate"] = o.tasks ? json(o.success_rate) : json(nullptr);
-  j["hz"] = {{"policy", o.hz_policy}, {"total", o.hz_total}};
+  // Hz is measured only in the closed loop; without one (--trials 0, --wm-only) it is null, not 0.
+  j["hz"] = o.tasks ? json{{"policy", o.hz_policy}, {"total", o.hz_total}}
+                    : json{{"policy", nullptr}, {"total", nullptr}};
   if (!r.suites.empty())  // (no closed loop, no protocol: --wm-only, --trials 0)
     j["protocol"] = {{"trials", r.rollout.trials},
                      {"first_init", r.rollout.first_init},

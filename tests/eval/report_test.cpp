@@ -152,6 +152,8 @@ TEST(Report, PolicyOnlyAndWmOnly) {
   w.wm = WmResult{};
   j = report_json(w);
   EXPECT_TRUE(j.at("success_rate").is_null());
+  EXPECT_TRUE(j.at("hz").at("policy").is_null());  // no closed loop: not measured, not 0 Hz
+  EXPECT_TRUE(j.at("hz").at("total").is_null());
   for (const char* k : {"psnr", "ssim", "lpips_proxy", "fvd_proxy"}) EXPECT_TRUE(j.at("wm").contains(k)) << k;
 }
 
