@@ -65,7 +65,6 @@ int run(const std::vector<std::string>& argv) {
   train::LoadedRun run = train::load_run(a.positional()[0]);
   const auto& cfg = run.cfg;
   std::string out = a.get("--out", run.dir);
-  set_num_threads(1);  // episodes run in parallel instead
   eval::EvalReport rep;
   rep.run = run.dir;
   std::string head = a.get("--head", cfg.model.head);
@@ -112,6 +111,9 @@ int run(const std::vector<std::string>& argv) {
   const int64_t trials = a.get_int("--trials", cfg.eval.trials);
   if (trials < 0) throw_error("rynn eval: --trials must be >= 0 (0: no closed loop), got ", trials);
   if (!a.has("--wm-only") && trials > 0) {
+    // One thread an episode: episodes run in parallel instead. Set here, after the open-loop probe (all cores),
+    // or each episode's matmuls would spin on every core (6x slower with two evals side by side on 2 cores).
+    set_num_threads(1);
     std::string suite = a.get("--suite", cfg.eval.suite.empty() ? cfg.data.generate_suite : cfg.eval.suite);
     if (suite.empty()) throw_error("rynn eval: no suite (pass --suite or set eval.suite)");
     std::vector<int64_t> tasks = a.has("--tasks") ? parse_list(a.get("--tasks", "")) : (cfg.eval.tasks.empty() ? cfg.data.tasks : cfg.eval.tasks);
