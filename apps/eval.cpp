@@ -166,8 +166,9 @@ int run(const std::vector<std::string>& argv) {
   // The headline numbers at the top level of report.json.
   nlohmann::json j = eval::report_json(rep);
   if (!rep.suites.empty()) summary["success_rate"] = j.value("success_rate", 0.0);
-  if (j.contains("hz") && !rep.suites.empty()) summary["hz"] = j["hz"].contains("policy") ? j["hz"]["policy"] : j["hz"];  // actions/s of the model
-  if (rep.suites.empty()) j["hz"] = nullptr;  // measured in the closed loop only
+  // report.json's top-level hz: the policy's actions/s, measured in the closed loop only (null without one).
+  if (!rep.suites.empty()) summary["hz"] = j["hz"]["policy"];
+  else j["hz"] = nullptr;
   if (rep.wm) {
     summary["psnr"] = rep.wm->vs_truth.psnr;
     summary["ssim"] = rep.wm->vs_truth.ssim;
