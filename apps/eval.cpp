@@ -135,6 +135,7 @@ int run(const std::vector<std::string>& argv) {
     std::vector<int> ids(tasks.begin(), tasks.end());
     rep.rollout = ro;
     rep.suites.push_back(eval::evaluate_suite(suite, ids, factory, ro));
+    for (const auto& t : rep.suites.back().tasks) std::fprintf(stderr, "%s\n", eval::task_line(suite, t).c_str());
   }
   if (!a.has("--policy-only") && cfg.eval.wm_episodes > 0) {
     const auto& eps = episodes();

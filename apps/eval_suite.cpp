@@ -91,8 +91,7 @@ RYNN_COMMAND("eval-expert", "closed-loop evaluation of the scripted expert (or a
                rynn::eval::write_report(out, rep);
                const auto& s = rep.suites.back();
                for (const auto& t : s.tasks)
-                 std::fprintf(stderr, "%s task %d %s: %d/%d (%.0f%%)\n", suite.c_str(), t.info.id, t.info.name.c_str(),
-                              t.stats.successes, t.stats.trials, 100 * t.stats.success_rate);
+                 std::fprintf(stderr, "%s\n", rynn::eval::task_line(suite, t).c_str());
                const nlohmann::json j = rynn::eval::report_json(rep);
                nlohmann::json summary = {{"success_rate", j["success_rate"]}, {"hz", j["hz"]},
                                          {"wall_s", s.wall_s}, {"out", out}};

@@ -84,7 +84,32 @@ json success_json(const SuccessStats& s) {
           {"ci95", {s.ci95.lo, s.ci95.hi}},
           {"mean_length", s.mean_length},
           {"diverged", s.diverged},
+          {"reached", s.reached},
+          {"lifted", s.lifted},
+          {"wrong_first", s.wrong_first},
           {"hz", {{"policy", s.hz_policy}, {"total", s.hz_total}}}};
+}
+
+json progress_json(const sim::Progress& p) {
+  json goals = json::array();
+  for (const auto& g : p.goals) {
+    json jg = {{"target", g.target}, {"reach_m", finite_or_null(g.reach_m)}, {"met", g.met}};
+    if (g.pick) jg["lift_m"] = g.lift_m;
+    goals.push_back(jg);
+  }
+  return {{"stage", p.stage()},
+          {"goals_met", p.goals_met()},
+          {"first_moved", p.first_moved.empty() ? json(nullptr) : json(p.first_moved)},
+          {"wrong_first", p.wrong_first()},
+          {"goals", goals}};
+}
+
+std::string task_line(const std::string& suite, const TaskResult& t) {
+  char b[512];
+  std::snprintf(b, sizeof b, "%s task %d %s: %d/%d (%.0f%%); reached %d, lifted %d, wrong object first %d", suite.c_str(),
+                t.info.id, t.info.name.c_str(), t.stats.successes, t.stats.trials, 100 * t.stats.success_rate,
+                t.stats.reached, t.stats.lifted, t.stats.wrong_first);
+  return b;
 }
 
 json wm_metrics_json(const WmMetrics& m) {
@@ -130,7 +155,8 @@ json report_json(const EvalReport& r) {
       if (!t.setting.empty()) jt["setting"] = t.setting;
       json eps = json::array(), vids = json::array();
       for (const auto& e : t.episodes) {
-        eps.push_back({{"init", e.init_index}, {"success", e.success}, {"diverged", e.diverged}, {"length", e.length}});
+        eps.push_back({{"init", e.init_index}, {"success", e.success}, {"diverged", e.diverged}, {"length", e.length},
+                       {"progress", progress_json(e.progress)}});
         if (!e.video.empty()) vids.push_back(e.video);
       }
       jt["episodes"] = eps;
@@ -181,13 +207,19 @@ std::string report_markdown(const EvalReport& r) {
     md << "\n";
     for (const auto& s : r.suites) {
       md << "### " << s.suite << "\n\n![success](plots/success_" << s.suite << ".png)\n\n";
-      md << "| task | instruction | setting | success | 95% CI | trials | mean length | diverged |\n"
-         << "|---|---|---|---|---|---|---|---|\n";
+      md << "| task | instruction | setting | success | 95% CI | trials | mean length | diverged | reached | lifted "
+            "| wrong object first |\n"
+         << "|---|---|---|---|---|---|---|---|---|---|---|\n";
       for (const auto& t : s.tasks)
         md << "| " << t.info.id << " " << md_escape(t.info.name) << " | " << md_escape(t.info.instruction) << " | "
            << (t.setting.empty() ? "-" : t.setting) << " | " << pct(t.stats.success_rate) << " | " << ci(t.stats.ci95)
            << " | " << t.stats.trials << " | " << num(t.stats.mean_length, "%.1f") << " | " << t.stats.diverged
-           << " |\n";
+           << " | " << t.stats.reached << " | " << t.stats.lifted << " | " << t.stats.wrong_first << " |\n";
+      md << "\nreached: the grip site came within " << num(100 * sim::kReachedM, "%.0f")
+         << " cm of the first unmet goal's object (or handle, button); lifted: that object rose "
+         << num(100 * sim::kLiftedM, "%.0f") << " cm above its start (a finished episode counts as both); wrong "
+         << "object first: the first object to move " << num(100 * sim::kMovedM, "%.0f")
+         << " cm is none the goals name. Counts of trials.\n";
       if (!s.settings.empty()) {
         md << "\n| setting | success | 95% CI | trials |\n|---|---|---|---|\n";
         for (const auto& st : s.settings)

@@ -29,6 +29,9 @@ struct EvalReport {
 };
 
 nlohmann::json success_json(const SuccessStats& s);
+nlohmann::json progress_json(const sim::Progress& p);
+// One line per task for the terminal: "goal task 2 bowl_on_plate: 3/10 (30%); reached 9, lifted 5, wrong object first 1".
+std::string task_line(const std::string& suite, const TaskResult& t);
 nlohmann::json wm_metrics_json(const WmMetrics& m);
 nlohmann::json report_json(const EvalReport& r);
 std::string report_markdown(const EvalReport& r);

@@ -14,6 +14,7 @@
 #include "core/check.h"
 #include "core/progress.h"
 #include "eval/rollout_video.h"
+#include "sim/progress.h"
 
 namespace rynn::eval {
 
@@ -43,6 +44,7 @@ EpisodeResult run_one(sim::Env& env, sim::Policy& policy, int init, const Rollou
     std::vector<float> wait = panda ? std::vector<float>{0, 0, 0, 0, 0, 0, -1} : obs.state;
     obs = env.step(wait);
   }
+  sim::ProgressTracker progress(env);
   const int limit = env.info().max_steps;
   bool success = false;
   const auto loop0 = Clock::now();
@@ -54,11 +56,13 @@ EpisodeResult run_one(sim::Env& env, sim::Policy& policy, int init, const Rollou
     ++r.length;
     obs = env.step(a);
     if (env.diverged()) break;
+    progress.update(env);
     if (env.success()) {
       success = true;
       break;
     }
   }
+  r.progress = progress.progress();
   r.total_s = seconds(loop0, Clock::now());
   if (video) video->add(obs);
   r.diverged = env.diverged();
@@ -80,6 +84,10 @@ SuccessStats summarize(const std::vector<EpisodeResult>& episodes) {
   for (const auto& e : episodes) {
     s.successes += e.success;
     s.diverged += e.diverged;
+    const std::string stage = e.progress.stage();
+    s.reached += stage != "none";
+    s.lifted += stage == "lifted" || stage == "done";
+    s.wrong_first += e.progress.wrong_first();
     steps += e.length;
     pol += e.policy_s;
     tot += e.total_s;

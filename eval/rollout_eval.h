@@ -12,6 +12,7 @@
 
 #include "eval/confidence.h"
 #include "sim/env.h"
+#include "sim/progress.h"
 #include "sim/policy.h"
 #include "sim/task.h"
 
@@ -47,11 +48,15 @@ struct EpisodeResult {
   double policy_s = 0;      // time inside Policy::act
   double total_s = 0;       // time of the policy loop (act + env step + rendering)
   std::string video;        // path of the mp4, empty when not recorded
+  sim::Progress progress;   // how far it got: reach, lift, goals met, the first object moved (sim/progress.h)
 };
 
 // Success statistics of a group of episodes.
 struct SuccessStats {
   int successes = 0, trials = 0, diverged = 0;
+  // Progress::stage() of the episodes: at least "reached" / at least "lifted" ("done" counts as both);
+  // wrong_first: the first object moved is none the goals name.
+  int reached = 0, lifted = 0, wrong_first = 0;
   double success_rate = 0;
   Interval ci95;
   double mean_length = 0;                 // policy steps per episode

@@ -30,6 +30,10 @@ TaskResult fake_task(int id, const std::string& name, int successes, int trials,
     e.length = e.success ? 100 : 220;
     e.policy_s = 0.01 * e.length;  // 100 Hz policy
     e.total_s = 0.02 * e.length;   // 50 Hz loop
+    // Progress: successes are done; of the failures, even ones carried the object, odd ones moved the plate first.
+    const bool carried = !e.success && i % 2 == 0;
+    e.progress.goals = {{name, carried || e.success ? 0.01 : 0.2, carried || e.success ? 0.1 : 0.0, true, e.success}};
+    e.progress.first_moved = e.success || carried ? name : "plate";
     t.episodes.push_back(e);
   }
   t.stats = summarize(t.episodes);
@@ -103,6 +107,20 @@ TEST(Report, JsonMarkdownAndPlots) {
   EXPECT_NEAR(t0.at("ci95").at(1).get<double>(), 0.8922087326, 1e-9);
   EXPECT_NEAR(t0.at("mean_length").get<double>(), 0.7 * 100 + 0.3 * 220, 1e-9);
   EXPECT_EQ(t0.at("episodes").size(), 10u);
+  // 7 successes; failures 7, 8, 9: 8 carried the bowl, 7 and 9 moved the plate first.
+  EXPECT_EQ(t0.at("reached").get<int>(), 8);
+  EXPECT_EQ(t0.at("lifted").get<int>(), 8);
+  EXPECT_EQ(t0.at("wrong_first").get<int>(), 2);
+  const auto& e7 = t0.at("episodes").at(7).at("progress");
+  EXPECT_EQ(e7.at("stage"), "none");
+  EXPECT_EQ(e7.at("first_moved"), "plate");
+  EXPECT_TRUE(e7.at("wrong_first").get<bool>());
+  EXPECT_EQ(e7.at("goals_met").get<int>(), 0);
+  EXPECT_DOUBLE_EQ(e7.at("goals").at(0).at("reach_m").get<double>(), 0.2);
+  const auto& e8 = t0.at("episodes").at(8).at("progress");
+  EXPECT_EQ(e8.at("stage"), "lifted");
+  EXPECT_DOUBLE_EQ(e8.at("goals").at(0).at("lift_m").get<double>(), 0.1);
+  EXPECT_EQ(t0.at("episodes").at(0).at("progress").at("stage"), "done");
   EXPECT_FALSE(t0.contains("setting"));
   const auto& so_j = j.at("suites").at("so100_block");
   EXPECT_EQ(so_j.at("tasks").at(1).at("setting"), "distractor");
@@ -125,7 +143,8 @@ TEST(Report, JsonMarkdownAndPlots) {
   const std::string s = md.str();
   EXPECT_NE(s.find("| spatial | 85.0 | [" ), std::string::npos) << s;
   EXPECT_NE(s.find("| **average** | 55.0 |"), std::string::npos);
-  EXPECT_NE(s.find("| 0 bowl | pick up the bowl \\| and place it | - | 70.0 | [39.7, 89.2] | 10 |"), std::string::npos);
+  EXPECT_NE(s.find("| 0 bowl | pick up the bowl \\| and place it | - | 70.0 | [39.7, 89.2] | 10 | 136.0 | 0 | 8 | 8 | 2 |"),
+            std::string::npos) << s;
   EXPECT_NE(s.find("| distractor | 0.0 | [0.0, 27.8] | 10 |"), std::string::npos);
   EXPECT_NE(s.find("| model vs truth | 24.50 | 81.00 | 12.00 | 3.5 | 24 |"), std::string::npos);
   EXPECT_NE(s.find("| reference vs truth | 30.00 | 81.00 | 12.00 | n/a | 24 |"), std::string::npos);

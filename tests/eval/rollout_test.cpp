@@ -146,9 +146,13 @@ TEST(RolloutEval, ScriptedExpertMatchesDirectRuns) {
       EXPECT_EQ(got.episodes[i].success, rec.success) << suite << " " << task << " init " << i;
       EXPECT_EQ(got.episodes[i].diverged, rec.diverged);
       EXPECT_EQ(got.episodes[i].length, rec.length);
+      if (rec.success) EXPECT_EQ(got.episodes[i].progress.stage(), "done");
+      EXPECT_EQ(got.episodes[i].progress.goals_met(), rec.success ? 1 : 0);
       direct_successes += rec.success;
     }
     EXPECT_EQ(got.stats.successes, direct_successes);
+    EXPECT_GE(got.stats.reached, got.stats.successes);
+    EXPECT_GE(got.stats.lifted, got.stats.successes);  // a finished episode counts as lifted
     EXPECT_GE(direct_successes, 1) << suite << ": the expert should solve some trials, else the test proves little";
     EXPECT_EQ(got.info.name, env->info().name);
     EXPECT_EQ(got.setting, "");

@@ -1,5 +1,6 @@
 rynn_add_test(sim_env_test SOURCES env_test.cpp LIBS rynn_sim LABELS integration TIMEOUT 300)
 rynn_add_test(sim_expert_test SOURCES expert_test.cpp LIBS rynn_sim LABELS integration TIMEOUT 300)
+rynn_add_test(sim_progress_test SOURCES progress_test.cpp LIBS rynn_sim LABELS integration TIMEOUT 300)
 if(TARGET rynn)
   rynn_add_test(sim_cli_test SOURCES cli_test.cpp LIBS rynn_sim nlohmann_json::nlohmann_json LABELS integration TIMEOUT 300)
   add_dependencies(sim_cli_test rynn)

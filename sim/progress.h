@@ -1,0 +1,51 @@
+#pragma once
+// How far one episode got toward its task's goals, beyond success: did the grip site come near the object a
+// goal names, did that object leave the table, which object moved first (the instruction's, or another)? A
+// policy that fails every trial can fail by reaching for the wrong object, by missing the grasp or by
+// dropping the object short of its place; success alone does not say which. Read from privileged sim state.
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "sim/task.h"
+
+namespace rynn::sim {
+
+class Env;
+
+constexpr double kReachedM = 0.05;  // grip site within this of the goal's point: "reached"
+constexpr double kLiftedM = 0.03;   // the goal's object this far above where it started: "lifted" (the expert's test)
+constexpr double kMovedM = 0.02;    // a movable object this far from its start has "moved" (the distractor test)
+
+struct GoalProgress {
+  std::string target;  // the body or site the goal is about: its object, the drawer handle or the button
+  double reach_m = std::numeric_limits<double>::infinity();  // closest the grip site came to target (m)
+  double lift_m = 0;   // highest target rose above its start (m); 0 for goals without a pick (drawer, button)
+  bool pick = false;   // kOn / kInside: the goal is met by picking target up
+  bool met = false;    // the goal held at the last step seen
+};
+
+struct Progress {
+  std::vector<GoalProgress> goals;  // in TaskDef::goals order
+  std::string first_moved;          // first movable object to move > kMovedM; empty when none did
+  int goals_met() const;
+  // The furthest stage of the first goal not met: "none", "reached", "lifted" (pick goals only), or "done"
+  // when every goal holds.
+  std::string stage() const;
+  // first_moved is set and is none of the goals' objects (for a drawer or button goal: any object).
+  bool wrong_first() const;
+};
+
+// Folds an episode's states, one update per step, into its Progress.
+class ProgressTracker {
+ public:
+  explicit ProgressTracker(const Env& env);  // after Env::reset: object starts come from Env::start_pos
+  void update(const Env& env);
+  const Progress& progress() const { return p_; }
+
+ private:
+  std::vector<std::string> movable_;
+  Progress p_;
+};
+
+}  // namespace rynn::sim

@@ -1,0 +1,102 @@
+// Episode progress (sim/progress.h): what the tracker reads from the sim along real expert episodes, and the
+// stage / wrong-object rules on hand-made Progress values.
+#include <gtest/gtest.h>
+
+#include "sim/env.h"
+#include "sim/progress.h"
+
+using namespace rynn::sim;
+
+namespace {
+// Runs goal/`task`'s expert from evaluation state `init`, tracking progress, until success, the step limit, or
+// `stop` says so.
+template <class Stop>
+Progress run(int task, int init, Stop stop) {
+  auto env = Env::make("goal", task, 0);
+  Observation o = env->reset(init);
+  auto expert = make_expert(*env, 7);
+  ProgressTracker tr(*env);
+  for (int t = 0; t < env->info().max_steps && !env->success() && !stop(tr.progress()); ++t) {
+    o = env->step(expert->act(o));
+    tr.update(*env);
+  }
+  return tr.progress();
+}
+Progress run(int task, int init) {
+  return run(task, init, [](const Progress&) { return false; });
+}
+}  // namespace
+
+TEST(SimProgress, ExpertPickAndPlaceIsDoneAndMovesItsObjectFirst) {
+  // goal/2 puts the bowl on the plate, goal/3 the red block: the same scene, different first objects.
+  for (auto [task, obj] : {std::pair{2, "bowl"}, std::pair{3, "red_block"}}) {
+    const Progress p = run(task, 1);
+    ASSERT_EQ(p.goals.size(), 1u);
+    EXPECT_EQ(p.goals[0].target, obj);
+    EXPECT_TRUE(p.goals[0].pick);
+    EXPECT_TRUE(p.goals[0].met) << obj;
+    EXPECT_EQ(p.goals_met(), 1);
+    EXPECT_EQ(p.stage(), "done") << obj;
+    EXPECT_LT(p.goals[0].reach_m, kReachedM) << obj;
+    EXPECT_GT(p.goals[0].lift_m, kLiftedM) << obj;
+    EXPECT_EQ(p.first_moved, obj);
+    EXPECT_FALSE(p.wrong_first());
+  }
+}
+
+TEST(SimProgress, CarriedButNotPlacedIsLifted) {
+  // Stop the expert once the block is 5 cm up, before it is over the plate.
+  const Progress p = run(3, 2, [](const Progress& q) { return q.goals[0].lift_m > 0.05; });
+  EXPECT_FALSE(p.goals[0].met);
+  EXPECT_EQ(p.goals_met(), 0);
+  EXPECT_EQ(p.stage(), "lifted");
+  EXPECT_EQ(p.first_moved, "red_block");
+}
+
+TEST(SimProgress, DoingNothingReachesNothing) {
+  auto env = Env::make("goal", 2, 0);
+  env->reset(0);
+  ProgressTracker tr(*env);
+  for (int t = 0; t < 20; ++t) {
+    env->step({0, 0, 0, 0, 0, 0, -1});
+    tr.update(*env);
+  }
+  const Progress& p = tr.progress();
+  EXPECT_EQ(p.stage(), "none");
+  EXPECT_GT(p.goals[0].reach_m, kReachedM);  // the home pose is well away from the bowl
+  EXPECT_LT(p.goals[0].lift_m, 0.005);
+  EXPECT_TRUE(p.first_moved.empty());
+  EXPECT_FALSE(p.wrong_first());
+}
+
+TEST(SimProgress, DrawerGoalReachesTheHandle) {
+  const Progress p = run(0, 4);  // goal/0: open the drawer
+  ASSERT_EQ(p.goals.size(), 1u);
+  EXPECT_FALSE(p.goals[0].pick);
+  EXPECT_EQ(p.stage(), "done");
+  EXPECT_LT(p.goals[0].reach_m, kReachedM);
+  EXPECT_EQ(p.goals[0].lift_m, 0.0);
+}
+
+TEST(SimProgress, StageAndWrongObjectRules) {
+  Progress p;
+  p.goals = {{"bowl", 0.2, 0.0, true, false}};
+  EXPECT_EQ(p.stage(), "none");
+  p.goals[0].reach_m = 0.01;
+  EXPECT_EQ(p.stage(), "reached");
+  p.goals[0].lift_m = 0.04;
+  EXPECT_EQ(p.stage(), "lifted");
+  p.goals[0].met = true;
+  EXPECT_EQ(p.stage(), "done");
+  // Two goals, the first met: the stage is the second's.
+  p.goals.push_back({"button", 0.03, 0.0, false, false});
+  EXPECT_EQ(p.goals_met(), 1);
+  EXPECT_EQ(p.stage(), "reached");
+  p.goals[1].lift_m = 0.1;  // a lift does not count for a goal without a pick
+  EXPECT_EQ(p.stage(), "reached");
+  EXPECT_FALSE(p.wrong_first());  // nothing moved
+  p.first_moved = "plate";
+  EXPECT_TRUE(p.wrong_first());
+  p.first_moved = "bowl";
+  EXPECT_FALSE(p.wrong_first());
+}
