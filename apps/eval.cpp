@@ -59,7 +59,7 @@ class Predictor : public rynn::eval::FramePredictor, public rynn::eval::FrameRef
 int run(const std::vector<std::string>& argv) {
   using namespace rynn;
   app::Args a("eval", argv, {"--suite", "--tasks", "--trials", "--head", "--out", "--videos", "--replan", "--threads", "--open-loop",
-                                 "--open-loop-stride", "--open-loop-until"},
+                                 "--open-loop-stride", "--open-loop-until", "--starts"},
               {"--wm-only", "--policy-only", "--blind"});
   if (a.positional().size() != 1) throw_error("rynn eval: expected one RUN_DIR (see rynn eval --help)");
   train::LoadedRun run = train::load_run(a.positional()[0]);
@@ -133,6 +133,34 @@ int run(const std::vector<std::string>& argv) {
       return std::make_unique<train::ModelPolicy>(run, r.task.instruction, po);
     };
     std::vector<int> ids(tasks.begin(), tasks.end());
+    const std::string starts = a.get("--starts", "eval");
+    if (starts != "eval" && starts != "train" && starts != "val")
+      throw_error("rynn eval: --starts must be eval, train or val, got '", starts, "'");
+    if (starts != "eval") {
+      // The first recorded states of the split's episodes, matched to tasks by instruction, in split order.
+      const auto infos = sim::tasks(suite);
+      std::vector<int> want = ids;
+      if (want.empty())
+        for (const auto& t : infos) want.push_back(t.id);
+      const auto& split = starts == "train" ? run.train_episodes : run.val_episodes;
+      for (int id : want) {
+        if (id < 0 || id >= (int)infos.size()) throw_error("rynn eval: suite ", suite, " has no task ", id);
+        auto& v = ro.start_states[id];
+        for (int64_t e : split) {
+          const data::Episode& ep = episodes().at(e);
+          if (ep.instruction != infos[id].instruction) continue;
+          if (ep.sim_state_dim == 0 || ep.sim_states.empty())
+            throw_error(cfg.data.path, ": episode ", e, " has no sim states (--starts ", starts,
+                        " needs demos recorded with them, as rynn sim gen writes)");
+          v.emplace_back(ep.sim_states.begin(), ep.sim_states.begin() + ep.sim_state_dim);
+          if ((int)v.size() >= ro.trials) break;
+        }
+        if (v.empty())
+          throw_error("rynn eval: --starts ", starts, ": no ", starts, " episode of ", cfg.data.path, " has task ", id,
+                      "'s instruction \"", infos[id].instruction, "\"");
+      }
+      rep.meta["starts"] = starts + " episodes' first recorded states";
+    }
     rep.rollout = ro;
     rep.suites.push_back(eval::evaluate_suite(suite, ids, factory, ro));
     for (const auto& t : rep.suites.back().tasks) std::fprintf(stderr, "%s\n", eval::task_line(suite, t).c_str());
@@ -187,10 +215,13 @@ int run(const std::vector<std::string>& argv) {
 RYNN_COMMAND("eval", "evaluate a trained run: success rate, world-model metrics, Hz -> report.{json,md}",
              "usage: rynn eval RUN_DIR [--suite S] [--tasks 0,3] [--trials N] [--head continuous|discrete]\n"
              "                 [--wm-only | --policy-only] [--blind] [--replan n] [--videos N] [--threads 2] [--open-loop 4]\n"
-             "                 [--open-loop-stride 5] [--open-loop-until T] [--out DIR]\n"
+             "                 [--open-loop-stride 5] [--open-loop-until T] [--starts eval|train|val]\n"
+             "                 [--out DIR]\n"
              "Closed loop (LIBERO protocol): per task N trials from the fixed initial states, 10 wait steps, then\n"
              "the policy until success or the step limit; chunks execute open-loop (or re-plan every n steps).\n"
-             "--trials 0 skips the closed loop (an open-loop probe alone).\n"
+             "--trials 0 skips the closed loop (an open-loop probe alone). --starts train|val starts the trials from\n"
+             "the first recorded states of the run's training (or held-out) episodes instead of the evaluation states:\n"
+             "the layouts it learnt from, against new ones (default eval).\n"
              "World model: held-out episodes rolled out autoregressively with the true actions, compared with the\n"
              "truth and with the VQ reconstruction (PSNR, SSIM, lpips_proxy, fvd_proxy: proxies use a fixed filter\n"
              "bank, not published LPIPS/FVD). --blind blanks the instruction (the instruction-blind ablation).\n"

@@ -136,6 +136,7 @@ json report_json(const EvalReport& r) {
                      {"first_init", r.rollout.first_init},
                      {"wait_steps", r.rollout.wait_steps},
                      {"res", r.rollout.res},
+                     {"starts", r.rollout.start_states.empty() ? "evaluation states" : "recorded states"},
                      {"ci", "95% Wilson score interval"}};
   json suites = json::object();
   for (const auto& s : r.suites) {
@@ -191,8 +192,12 @@ std::string report_markdown(const EvalReport& r) {
   md << "# Evaluation report" << (r.run.empty() ? "" : ": " + r.run) << "\n\n";
   if (!r.suites.empty()) {
     md << "## Closed-loop success\n\n"
-       << "Protocol: " << r.rollout.trials << " trials per task from fixed initial states " << r.rollout.first_init
-       << ".." << r.rollout.first_init + r.rollout.trials - 1 << ", " << r.rollout.wait_steps
+       << "Protocol: " << r.rollout.trials << " trials per task from "
+       << (r.rollout.start_states.empty()
+               ? "fixed initial states " + std::to_string(r.rollout.first_init) + ".." +
+                     std::to_string(r.rollout.first_init + r.rollout.trials - 1)
+               : std::string("recorded start states (not the evaluation states; see meta.starts)"))
+       << ", " << r.rollout.wait_steps
        << " wait steps, images " << r.rollout.res << " px. Success in %, 95% Wilson interval.\n\n";
     md << "| suite | success (mean of tasks) | pooled 95% CI | trials | mean length | diverged | Hz (policy) | Hz (loop) |\n"
        << "|---|---|---|---|---|---|---|---|\n";

@@ -33,12 +33,13 @@ std::string slug(const std::string& s) {
 
 // One episode, the same sequence as sim::run_episode (policy reset, env reset, wait steps, policy loop),
 // plus timing and optional recording.
-EpisodeResult run_one(sim::Env& env, sim::Policy& policy, int init, const RolloutEvalOptions& opt,
-                      RolloutVideo* video) {
+// start: a recorded state to begin from instead of evaluation state init (RolloutEvalOptions::start_states).
+EpisodeResult run_one(sim::Env& env, sim::Policy& policy, int init, const std::vector<double>* start,
+                      const RolloutEvalOptions& opt, RolloutVideo* video) {
   EpisodeResult r;
   r.init_index = init;
   policy.reset();
-  sim::Observation obs = env.reset(init);
+  sim::Observation obs = start ? env.reset_state(*start) : env.reset(init);
   const bool panda = env.info().action_dim == 7;
   for (int k = 0; k < opt.wait_steps && !env.diverged(); ++k) {
     std::vector<float> wait = panda ? std::vector<float>{0, 0, 0, 0, 0, 0, -1} : obs.state;
@@ -101,25 +102,34 @@ SuccessStats summarize(const std::vector<EpisodeResult>& episodes) {
   return s;
 }
 
+int task_trials(const RolloutEvalOptions& opt, int task) {
+  const auto it = opt.start_states.find(task);
+  return it == opt.start_states.end() ? opt.trials : std::min(opt.trials, static_cast<int>(it->second.size()));
+}
+
 namespace {
 // evaluate_task with a callback after each finished episode (called under a lock).
 TaskResult evaluate_task_notify(const std::string& suite, int task, const PolicyFactory& factory,
                                 const RolloutEvalOptions& opt, const std::function<void(const EpisodeResult&)>& done) {
   RYNN_CHECK(factory) << "evaluate_task: no policy factory";
   RYNN_CHECK(opt.trials >= 1) << "trials = " << opt.trials;
-  if (opt.first_init < 0 || opt.first_init + opt.trials > sim::kNumInitStates)
+  const auto st = opt.start_states.find(task);
+  const std::vector<std::vector<double>>* starts = st == opt.start_states.end() ? nullptr : &st->second;
+  if (starts && starts->empty()) throw_error("eval: ", suite, " task ", task, ": no recorded start states");
+  if (!starts && (opt.first_init < 0 || opt.first_init + opt.trials > sim::kNumInitStates))
     throw_error("eval: initial states ", opt.first_init, "..", opt.first_init + opt.trials - 1,
                 " out of range: each task has ", sim::kNumInitStates);
+  const int trials = task_trials(opt, task);
   if (opt.videos_per_task > 0) {
     if (opt.video_dir.empty()) throw_error("eval: videos_per_task > 0 needs a video directory");
     if (opt.res <= 0) throw_error("eval: videos need rendering (res > 0)");
     std::filesystem::create_directories(opt.video_dir);
   }
   int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::max(1, std::min(threads, opt.trials));
+  threads = std::max(1, std::min(threads, trials));
 
   TaskResult out;
-  out.episodes.resize(opt.trials);
+  out.episodes.resize(trials);
   std::atomic<int> next{0};
   std::mutex mu;
   std::exception_ptr error;
@@ -133,12 +143,12 @@ TaskResult evaluate_task_notify(const std::string& suite, int task, const Policy
       }
       std::unique_ptr<sim::Policy> shared;
       if (!opt.policy_per_episode) shared = factory({*env, env->info(), thread, -1});
-      for (int i = next++; i < opt.trials; i = next++) {
+      for (int i = next++; i < trials; i = next++) {
         {
           std::lock_guard<std::mutex> lock(mu);
           if (error) return;
         }
-        const int init = opt.first_init + i;
+        const int init = starts ? i : opt.first_init + i;
         std::unique_ptr<sim::Policy> own;
         if (opt.policy_per_episode) own = factory({*env, env->info(), thread, init});
         sim::Policy* policy = opt.policy_per_episode ? own.get() : shared.get();
@@ -147,10 +157,10 @@ TaskResult evaluate_task_notify(const std::string& suite, int task, const Policy
         std::string path;
         if (i < opt.videos_per_task) {
           path = opt.video_dir + "/" + slug(suite) + "_task" + std::to_string(task) + "_" + slug(env->info().name) +
-                 "_init" + std::to_string(init) + ".mp4";
+                 (starts ? "_start" : "_init") + std::to_string(init) + ".mp4";
           video = std::make_unique<RolloutVideo>(path, env->info().instruction, opt.video_fps);
         }
-        EpisodeResult r = run_one(*env, *policy, init, opt, video.get());
+        EpisodeResult r = run_one(*env, *policy, init, starts ? &(*starts)[i] : nullptr, opt, video.get());
         if (video) {
           video->finish(r.success, r.diverged, r.length);
           r.video = path;
@@ -198,7 +208,9 @@ SuiteResult evaluate_suite(const std::string& suite, const std::vector<int>& tas
   std::vector<std::vector<EpisodeResult>> by_setting;
   std::unique_ptr<Progress> bar;
   int64_t finished = 0, successes = 0;
-  if (opt.progress) bar = std::make_unique<Progress>("eval " + suite, (int64_t)ids.size() * opt.trials);
+  int64_t total = 0;
+  for (int id : ids) total += task_trials(opt, id);
+  if (opt.progress) bar = std::make_unique<Progress>("eval " + suite, total);
   auto done = [&](const EpisodeResult& r) {
     ++finished;
     successes += r.success;

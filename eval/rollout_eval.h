@@ -6,6 +6,7 @@
 // threads, each with its own Env and its own policy from the factory; results are indexed by initial state
 // so they do not depend on scheduling. Success rates carry a 95% Wilson interval.
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,10 +40,17 @@ struct RolloutEvalOptions {
   std::string video_dir;            // where the videos go (required when videos_per_task > 0)
   double video_fps = 20.0;
   bool progress = false;            // evaluate_suite: a progress bar (episodes done, successes, ETA) on stderr
+  // Task id -> recorded sim states (sim::Env::sim_state, e.g. the first states of training demos). A task listed
+  // here runs min(trials, count) episodes, episode i from its i-th state instead of evaluation state
+  // first_init + i: success on the layouts a policy was trained on, against the held-out evaluation states.
+  std::map<int, std::vector<std::vector<double>>> start_states;
 };
 
+// Episodes evaluate_task runs for `task`: opt.trials, or fewer when start_states has fewer for it.
+int task_trials(const RolloutEvalOptions& opt, int task);
+
 struct EpisodeResult {
-  int init_index = 0;
+  int init_index = 0;       // the evaluation state, or the index into RolloutEvalOptions::start_states
   bool success = false, diverged = false;
   int length = 0;           // policy steps (wait steps not counted)
   double policy_s = 0;      // time inside Policy::act

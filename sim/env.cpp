@@ -170,6 +170,8 @@ Observation Env::reset_demo(int k) {
   return reset_to(sim_state(), kNumInitStates + k);
 }
 
+Observation Env::reset_state(const std::vector<double>& s) { return reset_to(s, kNumInitStates); }
+
 Observation Env::reset_to(const std::vector<double>& s, int init_index) {
   set_sim_state(s);
   init_ = init_index;

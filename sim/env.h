@@ -44,6 +44,9 @@ class Env {
   Observation reset(int init_index);                   // 0..49: the fixed evaluation initial states
   // Training demos: initial state 50 + k, drawn like the others but never one of the 50 evaluation states.
   Observation reset_demo(int k);
+  // Starts from a recorded sim state (as sim_state(), e.g. a demo's first state): neither an evaluation state
+  // nor a demo index (init_index() is kNumInitStates). Throws rynn::Error on a size mismatch.
+  Observation reset_state(const std::vector<double>& s);
   // Demo layouts (reset_demo) drawn from one seed for the whole suite (its first task's) instead of the task's
   // own: tasks of one scene start demo k from the same layout, so their first frames differ by nothing and only
   // the instruction tells them apart. The 50 evaluation states keep the task's seed.

@@ -219,6 +219,47 @@ TEST(RolloutEval, So100SettingsReportedSeparately) {
   for (const auto& st : s.settings) EXPECT_EQ(st.stats.trials, 1) << st.setting;
 }
 
+// Recorded start states: the harness starts episode i from the i-th state, here two demo layouts (never
+// evaluation states), and gets what sim::run_episode gets from the same demo starts.
+TEST(RolloutEval, StartsFromRecordedStates) {
+  auto env = sim::Env::make("goal", 3, 0);
+  std::vector<std::vector<double>> starts;
+  for (int k : {4, 9}) {
+    env->reset_demo(k);
+    starts.push_back(env->sim_state());
+  }
+  RolloutEvalOptions opt;
+  opt.trials = 5;  // more than there are states: runs 2
+  opt.res = 0;
+  opt.threads = 2;
+  opt.policy_per_episode = true;
+  opt.start_states[3] = starts;
+  EXPECT_EQ(task_trials(opt, 3), 2);
+  EXPECT_EQ(task_trials(opt, 2), 5);  // a task without states keeps the evaluation states
+  PolicyFactory expert = [](const PolicyRequest& r) { return sim::make_panda_expert(r.env, 300 + r.init_index); };
+  const TaskResult got = evaluate_task("goal", 3, expert, opt);
+  ASSERT_EQ(got.episodes.size(), 2u);
+  for (int i = 0; i < 2; ++i) {
+    auto policy = sim::make_panda_expert(*env, 300 + i);
+    sim::RolloutOptions ro;
+    ro.record = false;
+    ro.wait_steps = 10;
+    ro.demo_init = true;
+    const sim::EpisodeRecord rec = sim::run_episode(*env, *policy, i == 0 ? 4 : 9, ro);
+    EXPECT_EQ(got.episodes[i].init_index, i);
+    EXPECT_EQ(got.episodes[i].length, rec.length) << "start " << i;
+    EXPECT_EQ(got.episodes[i].success, rec.success) << "start " << i;
+  }
+  // Not evaluation state 0 or 1: their layouts differ, and so do the expert's episodes from them.
+  opt.start_states.clear();
+  opt.trials = 2;
+  const TaskResult eval_states = evaluate_task("goal", 3, expert, opt);
+  EXPECT_TRUE(eval_states.episodes[0].length != got.episodes[0].length ||
+              eval_states.episodes[1].length != got.episodes[1].length);
+  opt.start_states[3] = {};
+  EXPECT_THROW(evaluate_task("goal", 3, expert, opt), Error);
+}
+
 TEST(RolloutEval, WritesVideosAndRejectsBadOptions) {
   const fs::path dir = fs::temp_directory_path() / "rynn_rollout_video_test";
   fs::remove_all(dir);
