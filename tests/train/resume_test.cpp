@@ -152,6 +152,38 @@ TEST(EvalCli, ReportHasTheOpenLoopActionErrorOfHeldOutAndTrainingEpisodes) {
   EXPECT_NE(sh(bin() + " eval " + run.string() + " --trials -1"), 0);
 }
 
+// --starts train: the closed loop starts from the training episodes' first recorded states (the unit test
+// RolloutEval.StartsFromRecordedStates checks the episodes); the report says so, and each trial has its progress.
+TEST(EvalCli, StartsFromTrainingEpisodes) {
+  fs::path run = work() / "runs" / "straight";
+  ASSERT_TRUE(fs::exists(run / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
+  fs::path out = work() / "eval_starts";
+  fs::remove_all(out);
+  ASSERT_EQ(sh(bin() + " eval " + run.string() + " --policy-only --tasks 0 --trials 1 --videos 0 --threads 1 --open-loop 0" +
+               " --starts train --out " + out.string()),
+            0);
+  auto j = nlohmann::json::parse(std::ifstream(out / "report.json"));
+  EXPECT_EQ(j.at("protocol").at("starts"), "recorded states");
+  EXPECT_EQ(j.at("meta").at("starts"), "train episodes' first recorded states");
+  const auto& suites = j.at("suites");
+  ASSERT_EQ(suites.size(), 1u);
+  const auto& task = suites.begin().value().at("tasks").at(0);
+  ASSERT_EQ(task.at("episodes").size(), 1u);
+  const auto& p = task.at("episodes").at(0).at("progress");
+  EXPECT_TRUE(p.contains("stage") && p.contains("first_moved") && p.contains("goals")) << p.dump();
+  EXPECT_TRUE(task.contains("reached") && task.contains("lifted") && task.contains("wrong_first"));
+  std::ifstream md(out / "report.md");
+  std::string text((std::istreambuf_iterator<char>(md)), {});
+  EXPECT_NE(text.find("trials per task from recorded start states"), std::string::npos) << text;
+  std::string err = (work() / "starts_err.txt").string();
+  int rc = std::system((bin() + " eval " + run.string() + " --policy-only --trials 1 --open-loop 0 --starts everywhere --out " +
+                        out.string() + " 2> " + err).c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 1);
+  std::ifstream in(err);
+  std::string e((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(e.find("--starts must be eval, train or val, got 'everywhere'"), std::string::npos) << e;
+}
+
 TEST(EvalCli, RunDirectoryWithoutCheckpointsIsOneClearError) {
   fs::path empty = work() / "not_a_run";
   fs::create_directories(empty);
