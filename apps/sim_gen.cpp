@@ -67,20 +67,22 @@ rynn::data::Episode to_episode(const rynn::sim::EpisodeRecord& r, const rynn::si
 RYNN_COMMAND(
     "sim gen", "generate scripted-expert demonstrations (LIBERO HDF5 or LeRobot)",
     "usage: rynn sim gen --suite S [--tasks 0,3] --demos N --out DIR [--format libero|lerobot] [--res 128] [--seed 0]\n"
-    "                    [--shared-layouts]\n"
-    "       rynn sim gen --suite S [--tasks 0,3] --dry-run [--inits 50] [--seed 0]\n\n"
+    "                    [--shared-layouts] [--exec-noise 0]\n"
+    "       rynn sim gen --suite S [--tasks 0,3] --dry-run [--inits 50] [--seed 0] [--exec-noise 0]\n\n"
     "Runs each task's scripted expert from fresh initial states (never the 50 evaluation states) until N\n"
     "episodes succeed (at most 2N+10 tries) and keeps only the successful ones.\n"
     "  --format libero   (default) DIR/<task_name>_demo.hdf5 per task, LIBERO layout (Panda suites only)\n"
     "  --format lerobot  DIR is one LeRobot v2.1 dataset with every task of the run (DIR must not exist)\n"
     "  --shared-layouts  demo k of every task starts from the same layout (tasks of one scene then differ\n"
     "                    only by their instruction at the first step; data.shared_layouts in a run config)\n"
+    "  --exec-noise S    std of Gaussian noise on the executed position actions (the recorded ones stay the\n"
+    "                    expert's: DART, demos that show it correcting; data.exec_noise in a run config)\n"
     "  --dry-run         no rendering, no files: the expert's success over the first --inits evaluation states\n"
     "The same --seed gives the same files. Progress goes to stderr; a JSON summary with the expert's success\n"
     "rate per task to stdout.",
     [](const std::vector<std::string>& argv) -> int {
       using namespace rynn;
-      app::Args args("sim gen", argv, {"--suite", "--tasks", "--demos", "--out", "--format", "--res", "--seed", "--inits"},
+      app::Args args("sim gen", argv, {"--suite", "--tasks", "--demos", "--out", "--format", "--res", "--seed", "--inits", "--exec-noise"},
                      {"--dry-run", "--shared-layouts"});
       const auto t0 = std::chrono::steady_clock::now();
       const std::string suite = args.require("--suite");
@@ -96,6 +98,8 @@ RYNN_COMMAND(
       const long demos = dry ? 0 : args.get_int("--demos", -1);
       if (!dry && demos <= 0) throw_error("rynn sim gen: --demos N (N >= 1) is required");
       const int inits = static_cast<int>(args.get_int("--inits", sim::kNumInitStates));
+      const double exec_noise = args.get_double("--exec-noise", 0.0);
+      if (!(exec_noise >= 0 && exec_noise <= 1)) throw_error("rynn sim gen: --exec-noise must be in 0..1, got ", exec_noise);
       if (dry && (inits < 1 || inits > sim::kNumInitStates))
         throw_error("rynn sim gen: --inits must be in 1..", sim::kNumInitStates);
       const std::string out = dry ? "" : args.require("--out");
@@ -121,6 +125,8 @@ RYNN_COMMAND(
           sim::RolloutOptions opt;
           opt.record = !dry;
           opt.demo_init = !dry;
+          opt.exec_noise = exec_noise;
+          opt.exec_noise_seed = sim::demo_noise_seed(seed, id, k);
           const int init = dry ? k : sim::demo_init_index(seed, k);
           auto rec = sim::run_episode(*env, *expert, init, opt);
           ++tries;

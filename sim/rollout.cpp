@@ -1,5 +1,9 @@
 #include "sim/rollout.h"
 
+#include <algorithm>
+
+#include "core/rng.h"
+
 namespace rynn::sim {
 
 EpisodeRecord run_episode(Env& env, Policy& policy, int init_index, const RolloutOptions& opt) {
@@ -14,6 +18,7 @@ EpisodeRecord run_episode(Env& env, Policy& policy, int init_index, const Rollou
     obs = env.step(wait);
   }
   const int limit = env.info().max_steps;
+  Rng noise(opt.exec_noise_seed);
   for (int t = 0; t < limit; ++t) {
     std::vector<float> a = policy.act(obs);
     if (opt.record) {
@@ -22,7 +27,11 @@ EpisodeRecord run_episode(Env& env, Policy& policy, int init_index, const Rollou
       r.sim_states.push_back(env.sim_state());
     }
     ++r.length;
-    obs = env.step(a);
+    std::vector<float> executed = a;
+    if (opt.exec_noise > 0 && panda)
+      for (int k = 0; k < 3; ++k)
+        executed[k] = std::clamp(executed[k] + static_cast<float>(opt.exec_noise * noise.normal()), -1.0f, 1.0f);
+    obs = env.step(executed);
     if (env.diverged()) break;
     if (env.success()) {
       r.success = true;

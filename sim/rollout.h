@@ -22,12 +22,21 @@ struct RolloutOptions {
   int wait_steps = 0;        // LIBERO evaluation: first steps send [0,0,0,0,0,0,-1] (not recorded)
   bool stop_on_success = true;
   bool demo_init = false;    // start from Env::reset_demo(init_index) instead of evaluation state init_index
+  // DART (Laskey et al. 2017): Gaussian noise of this std added to the 3 position dims of the action the Panda
+  // executes (clamped to [-1, 1]), while the policy's own action is recorded. A closed-loop expert then shows how
+  // it corrects from states its clean demos never visit. 0: none; SO100 (joint targets): not applied.
+  double exec_noise = 0.0;
+  uint64_t exec_noise_seed = 0;
 };
 
 // The k-th demonstration start for a seed: an index for Env::reset_demo (fresh layouts, never one of the 50
 // evaluation states). The same seed gives the same starts; seeds below 1000 give disjoint ones. Shared by
 // `rynn sim gen` and the demos `rynn train` makes on first use, so both write the same episodes.
 inline int demo_init_index(uint64_t seed, int k) { return static_cast<int>(seed % 1000) * 1000 + k; }
+// The seed of the executed-action noise (RolloutOptions::exec_noise) for attempt k of task id.
+inline uint64_t demo_noise_seed(uint64_t seed, int64_t id, int k) {
+  return (seed * 1000003ULL + static_cast<uint64_t>(id) * 1009ULL + static_cast<uint64_t>(k)) ^ 0x9E3779B97F4A7C15ULL;
+}
 // How many demo starts to try for `demos` successful episodes before giving up on a task.
 inline int demo_attempt_budget(int64_t demos) { return static_cast<int>(2 * demos + 10); }
 // The expert's seed for attempt k of task id.

@@ -14,6 +14,10 @@ void DataConfig::visit(ConfigVisitor& v) {
   v.field("shared_layouts", shared_layouts,
           "when generating: demo k of every task starts from the same layout (tasks of one scene then differ only by "
           "their instruction at the first step)");
+  v.field("exec_noise", exec_noise,
+          "when generating: std of Gaussian noise on the executed position actions, not the recorded ones (DART: "
+          "demos that show the expert correcting); 0: none",
+          non_negative());
   v.field("image_size", image_size, "frames are resized to this square size", at_least(8));
   v.field("val_fraction", val_fraction, "fraction of episodes held out (below 1: some must train)", fraction_below_one());
   v.field("split_seed", split_seed, "seed of the train/validation split");

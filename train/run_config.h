@@ -18,6 +18,7 @@ struct DataConfig {
   int64_t demos = 10;          // demos per task when generating
   int64_t render_res = 128;    // sim render size when generating
   bool shared_layouts = false; // when generating: demo k of every task starts from the same layout
+  double exec_noise = 0.0;     // when generating: DART noise std on the executed (not recorded) position actions
   int64_t image_size = 64;     // frames are resized to image_size x image_size for the tokenizer and model
   double val_fraction = 0.1;   // held-out episodes (seeded split, saved to the run)
   int64_t split_seed = 0;

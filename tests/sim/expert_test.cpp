@@ -194,3 +194,45 @@ TEST(SimSo100, ExpertPlacesBlockAndDistractorsCount) {
   env->step(env->observe().state);
   EXPECT_FALSE(env->success());
 }
+
+namespace {
+struct ConstantPolicy : Policy {
+  std::vector<float> a{0.3f, 0, 0, 0, 0, 0, -1};
+  std::vector<float> act(const Observation&) override { return a; }
+};
+}  // namespace
+
+TEST(SimRollout, ExecNoiseMovesTheArmButRecordsThePolicysAction) {
+  // DART: the executed action carries the noise, the recorded one is the policy's own.
+  auto env = Env::make("goal", 3, 0);
+  auto run = [&](double noise, uint64_t seed) {
+    ConstantPolicy p;
+    RolloutOptions opt;
+    opt.exec_noise = noise;
+    opt.exec_noise_seed = seed;
+    return run_episode(*env, p, 0, opt);
+  };
+  const EpisodeRecord clean = run(0, 0), a = run(0.5, 1), b = run(0.5, 1), c = run(0.5, 2);
+  ASSERT_EQ(a.length, env->info().max_steps);
+  for (const auto& act : a.actions) EXPECT_EQ(act, ConstantPolicy().a);
+  EXPECT_EQ(a.sim_states.back(), b.sim_states.back());  // the same seed, the same episode
+  EXPECT_NE(a.sim_states.back(), c.sim_states.back());
+  // The arm's path differs from the noise-free one in y, where the policy never moves (state[1]).
+  double most = 0;
+  for (int t = 1; t < 40; ++t) most = std::max(most, std::abs(double(a.obs[t].state[1] - clean.obs[t].state[1])));
+  EXPECT_GT(most, 0.005);  // y is pushed around by the noise; the policy never moves in y
+}
+
+TEST(SimRollout, ExpertStillSolvesWithExecNoise) {
+  auto env = Env::make("goal", 2, 0);
+  int solved = 0;
+  for (int init : {0, 1, 2}) {
+    auto expert = make_expert(*env, 11 + init);
+    RolloutOptions opt;
+    opt.record = false;
+    opt.exec_noise = 0.5;
+    opt.exec_noise_seed = 100 + init;
+    solved += run_episode(*env, *expert, init, opt).success;
+  }
+  EXPECT_GE(solved, 2);
+}
