@@ -146,7 +146,9 @@ TEST(RolloutEval, ScriptedExpertMatchesDirectRuns) {
       EXPECT_EQ(got.episodes[i].success, rec.success) << suite << " " << task << " init " << i;
       EXPECT_EQ(got.episodes[i].diverged, rec.diverged);
       EXPECT_EQ(got.episodes[i].length, rec.length);
-      if (rec.success) EXPECT_EQ(got.episodes[i].progress.stage(), "done");
+      if (rec.success) {
+        EXPECT_EQ(got.episodes[i].progress.stage(), "done");
+      }
       EXPECT_EQ(got.episodes[i].progress.goals_met(), rec.success ? 1 : 0);
       direct_successes += rec.success;
     }
