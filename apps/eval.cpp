@@ -129,6 +129,7 @@ int run(const std::vector<std::string>& argv) {
     po.head = head;
     po.replan = a.get_int("--replan", cfg.eval.replan);
     po.blind = a.has("--blind");
+    if (po.blind) ro.video_note = "[blind: not given to the policy]";
     auto factory = [&](const eval::PolicyRequest& r) -> std::unique_ptr<sim::Policy> {
       return std::make_unique<train::ModelPolicy>(run, r.task.instruction, po);
     };

@@ -158,7 +158,9 @@ TaskResult evaluate_task_notify(const std::string& suite, int task, const Policy
         if (i < opt.videos_per_task) {
           path = opt.video_dir + "/" + slug(suite) + "_task" + std::to_string(task) + "_" + slug(env->info().name) +
                  (starts ? "_start" : "_init") + std::to_string(init) + ".mp4";
-          video = std::make_unique<RolloutVideo>(path, env->info().instruction, opt.video_fps);
+          const std::string title =
+              env->info().instruction + (opt.video_note.empty() ? std::string() : " " + opt.video_note);
+          video = std::make_unique<RolloutVideo>(path, title, opt.video_fps);
         }
         EpisodeResult r = run_one(*env, *policy, init, starts ? &(*starts)[i] : nullptr, opt, video.get());
         if (video) {

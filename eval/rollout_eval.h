@@ -39,6 +39,7 @@ struct RolloutEvalOptions {
   int videos_per_task = 0;          // record the first N trials of each task to mp4
   std::string video_dir;            // where the videos go (required when videos_per_task > 0)
   double video_fps = 20.0;
+  std::string video_note;           // appended to the instruction in video captions, e.g. "[blind]"
   bool progress = false;            // evaluate_suite: a progress bar (episodes done, successes, ETA) on stderr
   // Task id -> recorded sim states (sim::Env::sim_state, e.g. the first states of training demos). A task listed
   // here runs min(trials, count) episodes, episode i from its i-th state instead of evaluation state

@@ -288,6 +288,24 @@ TEST(RolloutEval, WritesVideosAndRejectsBadOptions) {
   EXPECT_EQ(files, 1);
   fs::remove_all(dir);
 
+  // A caption note (rynn eval --blind): the same trial, a different caption band, the same images below it.
+  opt.video_note = "[blind]";
+  const TaskResult noted = evaluate_task("spatial", 1, expert, opt);
+  const Clip clip2 = read_video(noted.episodes[0].video);
+  ASSERT_EQ(clip2.size(), clip.size());
+  const Image& f1 = clip[0];
+  const Image& f2 = clip2[0];
+  ASSERT_EQ(f1.px.size(), f2.px.size());
+  const size_t row = size_t(f1.w) * f1.c;
+  double top = 0, bottom = 0;  // largest |difference| (0..1) in the first and in the last 40 rows
+  for (size_t i = 0; i < 40 * row; ++i) top = std::max(top, double(std::abs(f1.px[i] - f2.px[i])));
+  for (size_t i = f1.px.size() - 40 * row; i < f1.px.size(); ++i)
+    bottom = std::max(bottom, double(std::abs(f1.px[i] - f2.px[i])));
+  EXPECT_GT(top, 0.5);     // the note is drawn in the caption
+  EXPECT_LT(bottom, 0.1);  // the images below are the same (up to the codec)
+  fs::remove_all(dir);
+
+  opt.video_note.clear();
   opt.videos_per_task = 0;
   opt.first_init = 49;  // 49 + 2 trials > 50 initial states
   EXPECT_THROW(evaluate_task("spatial", 0, random_factory(1), opt), Error);
