@@ -62,6 +62,9 @@ int run(const std::vector<std::string>& argv) {
                                  "--open-loop-stride", "--open-loop-until", "--starts"},
               {"--wm-only", "--policy-only", "--blind"});
   if (a.positional().size() != 1) throw_error("rynn eval: expected one RUN_DIR (see rynn eval --help)");
+  const std::string starts = a.get("--starts", "eval");  // checked before any work
+  if (starts != "eval" && starts != "train" && starts != "val")
+    throw_error("rynn eval: --starts must be eval, train or val, got '", starts, "'");
   train::LoadedRun run = train::load_run(a.positional()[0]);
   const auto& cfg = run.cfg;
   std::string out = a.get("--out", run.dir);
@@ -134,9 +137,6 @@ int run(const std::vector<std::string>& argv) {
       return std::make_unique<train::ModelPolicy>(run, r.task.instruction, po);
     };
     std::vector<int> ids(tasks.begin(), tasks.end());
-    const std::string starts = a.get("--starts", "eval");
-    if (starts != "eval" && starts != "train" && starts != "val")
-      throw_error("rynn eval: --starts must be eval, train or val, got '", starts, "'");
     if (starts != "eval") {
       // The first recorded states of the split's episodes, matched to tasks by instruction, in split order.
       const auto infos = sim::tasks(suite);

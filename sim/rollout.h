@@ -33,15 +33,16 @@ struct RolloutOptions {
 // evaluation states). The same seed gives the same starts; seeds below 1000 give disjoint ones. Shared by
 // `rynn sim gen` and the demos `rynn train` makes on first use, so both write the same episodes.
 inline int demo_init_index(uint64_t seed, int k) { return static_cast<int>(seed % 1000) * 1000 + k; }
-// The seed of the executed-action noise (RolloutOptions::exec_noise) for attempt k of task id.
-inline uint64_t demo_noise_seed(uint64_t seed, int64_t id, int k) {
-  return (seed * 1000003ULL + static_cast<uint64_t>(id) * 1009ULL + static_cast<uint64_t>(k)) ^ 0x9E3779B97F4A7C15ULL;
-}
 // How many demo starts to try for `demos` successful episodes before giving up on a task.
 inline int demo_attempt_budget(int64_t demos) { return static_cast<int>(2 * demos + 10); }
 // The expert's seed for attempt k of task id.
 inline uint64_t demo_expert_seed(uint64_t seed, int64_t id, int k) {
   return seed * 1000003ULL + static_cast<uint64_t>(id) * 1009ULL + static_cast<uint64_t>(k);
+}
+// The seed of the executed-action noise (RolloutOptions::exec_noise) for attempt k of task id: the expert's,
+// scrambled, so the two streams differ.
+inline uint64_t demo_noise_seed(uint64_t seed, int64_t id, int k) {
+  return demo_expert_seed(seed, id, k) ^ 0x9E3779B97F4A7C15ULL;
 }
 
 // Resets env to init_index and runs policy until success, divergence or max_steps (+ wait_steps).
