@@ -74,7 +74,8 @@ int run(const std::vector<std::string>& argv) {
   if (head != "continuous" && head != "discrete") throw_error("rynn eval: --head must be continuous or discrete");
   rep.meta = {{"head", head}, {"chunk", cfg.sequence.chunk}, {"checkpoint_step", run.step},
               {"wrist", cfg.sequence.wrist}, {"state", cfg.sequence.state}, {"history", cfg.sequence.history},
-              {"action_mask", cfg.sequence.action_mask}, {"blind", a.has("--blind")}};
+              {"action_mask", cfg.sequence.action_mask}, {"blind", a.has("--blind")},
+              {"action_decode", head == "discrete" ? train::decode_mode_name(train::discrete_decode_mode(cfg)) : "continuous"}};
   nlohmann::json summary;
   std::vector<data::Episode> eps;
   auto episodes = [&]() -> const std::vector<data::Episode>& {

@@ -84,18 +84,18 @@ ActionDecodeResult decode_actions(const Decoder& model, const Tensor& prefix, co
   // In no-cache mode the sequence keeps everything; the rows to read are at the end of each block's tokens.
   auto len = [&]() { return (int64_t)seq.ids[0].size(); };
 
-  if (mode == DecodeMode::BlockByBlock) {
+  if (mode == DecodeMode::BlockByBlock || mode == DecodeMode::Causal) {
     for (int64_t k = 0; k < K; ++k) {
-      int64_t base = P + k * L;
-      for (int64_t b = 0; b < B; ++b) seq.push(b, spec.start_id, base, k);
+      const int64_t base = P + k * L, blk = mode == DecodeMode::Causal ? -1 : k;  // -1: seen by every later token
+      for (int64_t b = 0; b < B; ++b) seq.push(b, spec.start_id, base, blk);
       for (int64_t d = 0; d < D; ++d) {
         auto best = argmax_rows(step({len() - 1}), spec.value_lo, spec.value_hi);
         for (int64_t b = 0; b < B; ++b) {
           out[(b * K + k) * D + d] = best[b];
-          seq.push(b, best[b], base + 1 + d, k);
+          seq.push(b, best[b], base + 1 + d, blk);
         }
       }
-      for (int64_t b = 0; b < B; ++b) seq.push(b, spec.end_id, base + D + 1, k);
+      for (int64_t b = 0; b < B; ++b) seq.push(b, spec.end_id, base + D + 1, blk);
     }
   } else {
     // Storage order in no-cache mode: prefix, then each block's tokens grouped per step

@@ -4,6 +4,8 @@
 // Because a block never sees another block, block k's tokens depend only on the prefix, its positions and its
 // own earlier tokens, so all K blocks can be decoded together: D steps of K tokens each (parallel) instead of
 // K*D steps of one token (block by block). Both give the same tokens (tests/nn/action_decoding_test.cpp).
+// A model trained with the plain causal mask instead (sequence.action_mask: false) must be decoded as it was
+// trained: block by block, each block seeing the blocks before it (DecodeMode::Causal).
 #include "core/tensor.h"
 #include "nn/decoder.h"
 
@@ -18,7 +20,9 @@ struct ActionDecodeSpec {
   int64_t value_hi = 0;
 };
 
-enum class DecodeMode { BlockByBlock, Parallel };
+// BlockByBlock, Parallel: under the action mask (the same tokens). Causal: block by block under the plain causal
+// mask (every token sees all earlier ones), for models trained without the action mask.
+enum class DecodeMode { BlockByBlock, Parallel, Causal };
 
 struct ActionDecodeResult {
   Tensor tokens;         // I64 (B, K, D)

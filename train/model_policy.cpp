@@ -10,6 +10,19 @@
 
 namespace rynn::train {
 
+nn::DecodeMode discrete_decode_mode(const RunConfig& cfg) {
+  return cfg.sequence.action_mask ? nn::DecodeMode::Parallel : nn::DecodeMode::Causal;
+}
+
+const char* decode_mode_name(nn::DecodeMode m) {
+  switch (m) {
+    case nn::DecodeMode::Parallel: return "parallel";
+    case nn::DecodeMode::BlockByBlock: return "block_by_block";
+    case nn::DecodeMode::Causal: return "causal";
+  }
+  return "?";
+}
+
 namespace {
 std::vector<uint8_t> resized(const std::vector<uint8_t>& img, int h, int w, int size) {
   if (h == size && w == size) return img;
@@ -67,7 +80,8 @@ std::vector<std::vector<float>> ModelPolicy::predict_chunk(const sim::Observatio
     const auto& r = run_.tok.vocab->range(tok::RangeKind::kActionBin);
     spec.value_lo = r.begin;
     spec.value_hi = r.end;
-    auto res = nn::decode_actions(run_.model->decoder, tid, spec, nn::DecodeMode::Parallel, true);
+    // Under the mask the run was trained with (a causal model never saw a block without its predecessors).
+    auto res = nn::decode_actions(run_.model->decoder, tid, spec, discrete_decode_mode(run_.cfg), true);
     auto toks = res.tokens.to_vector_i64();
     for (int k = 0; k < K; ++k) {
       std::vector<int32_t> bins(D);

@@ -3,16 +3,23 @@
 // is predicted from the observation when the chunk is used up (open loop) or every `replan` steps.
 // Continuous head: one forward over the prompt (text, state, M frames), the Action Transformer emits K x D in
 // normalised space, mapped back with the run's action statistics. Discrete head: K action blocks decoded
-// greedily in parallel under the action mask, bins mapped to their centres.
+// greedily, in parallel under the action mask, or block by block under the causal mask when the run was trained
+// with it (sequence.action_mask: false); bins mapped to their centres.
 #include <deque>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "nn/action_decoding.h"
 #include "sim/policy.h"
 #include "train/trainer.h"
 
 namespace rynn::train {
+
+// How a discrete-head run's chunk is decoded: all blocks at once under the action mask (Parallel), or one block
+// after another, each seeing the earlier ones, when the run was trained with the plain causal mask (Causal).
+nn::DecodeMode discrete_decode_mode(const RunConfig& cfg);
+const char* decode_mode_name(nn::DecodeMode m);  // "parallel", "block_by_block", "causal"
 
 struct ModelPolicyOptions {
   std::string head;        // "continuous" | "discrete" | "" (the run's model.head)

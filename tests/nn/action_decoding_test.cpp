@@ -102,3 +102,52 @@ TEST(ActionDecoding, ParallelEqualsBlockByBlockWithAndWithoutCache) {
   for (int d = 0; d < 3; ++d) differ |= ref[d] != ref[3 + d] || ref[3 + d] != ref[6 + d];
   EXPECT_TRUE(differ);
 }
+
+// A model trained with the plain causal mask (sequence.action_mask: false) is decoded block by block with every
+// block seeing the earlier ones. Reference: greedy decoding that re-runs the whole sequence under causal_mask()
+// each step (no block ids, no cache). It must differ from the action-mask decoding, or the mode would be a no-op.
+TEST(ActionDecoding, CausalModeEqualsGreedyUnderThePlainCausalMask) {
+  Rng rng(12);
+  Decoder m(tiny(), rng);
+  m.eval();
+  ActionDecodeSpec spec;
+  spec.blocks = 4;
+  spec.dims = 3;
+  spec.start_id = 60;
+  spec.end_id = 61;
+  spec.value_lo = 10;
+  spec.value_hi = 42;
+  const int64_t B = 2, P = 9, K = spec.blocks, D = spec.dims;
+  Tensor prefix = random_ids(B, P, 60, rng);
+  auto causal_nc = decode_actions(m, prefix, spec, DecodeMode::Causal, false);
+  auto causal_c = decode_actions(m, prefix, spec, DecodeMode::Causal, true);
+  auto masked = decode_actions(m, prefix, spec, DecodeMode::BlockByBlock, true);
+
+  std::vector<int64_t> ref;  // (B, K, D)
+  NoGradGuard ng;
+  for (int64_t b = 0; b < B; ++b) {
+    std::vector<int64_t> seq(prefix.data_i64() + b * P, prefix.data_i64() + (b + 1) * P);
+    for (int64_t k = 0; k < K; ++k) {
+      seq.push_back(spec.start_id);
+      for (int64_t d = 0; d < D; ++d) {
+        const int64_t T = (int64_t)seq.size();
+        Tensor logits = m.forward(Tensor::from_i64(seq, {1, T}), causal_mask(1, T), default_positions(1, T)).logits.contiguous();
+        const float* row = logits.data() + (T - 1) * logits.size(2);
+        int64_t best = spec.value_lo;
+        for (int64_t j = spec.value_lo + 1; j < spec.value_hi; ++j)
+          if (row[j] > row[best]) best = j;
+        ref.push_back(best);
+        seq.push_back(best);
+      }
+      seq.push_back(spec.end_id);
+    }
+  }
+  EXPECT_EQ(causal_nc.tokens.to_vector_i64(), ref);
+  EXPECT_EQ(causal_c.tokens.to_vector_i64(), ref);
+  EXPECT_EQ(causal_c.forward_calls, K * D);
+  // Block 0 sees only the prefix under both masks; later blocks see block 0 only under the causal one.
+  auto mk = masked.tokens.to_vector_i64();
+  for (int64_t b = 0; b < B; ++b)
+    for (int64_t d = 0; d < D; ++d) EXPECT_EQ(mk[b * K * D + d], ref[b * K * D + d]);
+  EXPECT_NE(mk, ref);
+}

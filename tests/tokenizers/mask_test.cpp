@@ -120,6 +120,30 @@ TEST(Mask, VlaActionTokensSeeImagesNotEarlierBlocks) {
   EXPECT_EQ(m[size_t(actions[2]->begin) * T + actions[0]->begin], 0);
 }
 
+// The K 1 rows of the chunk-length ablation (configs/sweeps/chunk_t0.yaml): with one action block in the
+// sample the action mask has nothing to block, so "mask" and "causal" train the same model. From K 2 on they
+// differ. Real VLA layout: history 2, wrist + front camera, state.
+TEST(Mask, ChunkOfOneIsCausalUnderTheActionMask) {
+  Vocab vocab({.text_size = 50, .codebook_size = 8});
+  BinTokenizer state(BinStats{"state", {}, std::vector<double>(8, -1), std::vector<double>(8, 1)});
+  BinTokenizer action(BinStats{"action", {}, std::vector<double>(7, -1), std::vector<double>(7, 1)});
+  CodeGrid g{3, 3, {0, 1, 2, 3, 4, 5, 6, 7, 0}};
+  for (int32_t K : {1, 2}) {
+    SequenceBuilder b(vocab, {.history = 2, .chunk = K}, &state, action);
+    VlaInput in;
+    in.prompt = {1, 2, 3};
+    in.state.assign(8, -0.5f);
+    in.frames = {{g, g}, {g, g}};
+    in.actions.assign(size_t(7 * K), 0.3f);
+    Sample s = b.build_vla(in);
+    auto m = build_mask(s, MaskKind::kAction), c = build_mask(s, MaskKind::kCausal);
+    if (K == 1)
+      EXPECT_EQ(m, c);
+    else
+      EXPECT_NE(m, c);
+  }
+}
+
 TEST(Mask, WorldModelIsCausal) {
   Vocab vocab({.text_size = 50, .codebook_size = 8});
   BinTokenizer action(BinStats{"action", {}, std::vector<double>(7, -1), std::vector<double>(7, 1)});

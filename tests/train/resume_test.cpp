@@ -278,3 +278,26 @@ TEST(TrainCli, HeadTextRunTrainsAndActs) {
   EXPECT_TRUE(j.at("success_rate").is_number());
   EXPECT_EQ(head_params(run) - head_params(work() / "runs" / "straight"), (64 + 1) * 32);
 }
+
+// A discrete run trained without the action mask (sequence.action_mask=false, the causal rows of the chunk-length
+// ablation) acts by decoding block by block under the causal mask it was trained with; one trained with the mask
+// decodes all blocks at once (tests/nn/action_decoding_test.cpp checks both decoders). report.json says which.
+TEST(TrainCli, DiscreteCausalRunDecodesAsItWasTrained) {
+  ASSERT_TRUE(fs::exists(work() / "runs" / "straight" / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
+  const std::string cfg = src() + "/configs/tiny.yaml";
+  for (const char* mask : {"false", "true"}) {
+    const std::string name = std::string("discrete_mask_") + mask;
+    ASSERT_EQ(sh(bin() + " train " + cfg + common() + " name=" + name + " model.head=discrete model.alpha=0 sequence.action_mask=" +
+                 mask + " train.steps=4 train.ckpt_every=4"),
+              0);
+    fs::path out = work() / ("eval_" + name);
+    ASSERT_EQ(sh(bin() + " eval " + (work() / "runs" / name).string() +
+                 " --policy-only --tasks 0 --trials 1 --videos 0 --threads 1 --open-loop 1 --out " + out.string()),
+              0);
+    auto j = nlohmann::json::parse(std::ifstream(out / "report.json"));
+    EXPECT_EQ(j.at("meta").at("action_decode").get<std::string>(), std::string(mask) == "false" ? "causal" : "parallel") << mask;
+    EXPECT_EQ(j.at("meta").at("action_mask").get<bool>(), std::string(mask) == "true");
+    EXPECT_GT(j.at("open_loop_l1").get<double>(), 0.0);
+    EXPECT_TRUE(j.at("success_rate").is_number());
+  }
+}
