@@ -123,6 +123,7 @@ RYNN_COMMAND("bench infer", "action frequency (Hz) of continuous / discrete chun
              "block and with all K blocks in parallel (KV cache, action mask), and one world-model frame (greedy\n"
              "image tokens for every camera + VQ-GAN decode). Hz = K actions / chunk time.\n"
              "CONFIG may be a run config: base: is followed and key.sub=value overrides apply as for rynn train.\n"
-             "A run's vocabulary comes from its tokenizers, not its config: give model.vocab (65536 otherwise;\n"
-             "the configs/small/ runs have 1902, the rows of their embedding table).",
+             "The vocabulary (the rows of the embedding table) is model.vocab when given, else the run's own\n"
+             "(tokenizer/vocab.json beside a run's config.yaml), else the largest its tokenizers can make\n"
+             "(sequence.text_vocab + 10 + vq.codebook + 512; the configs/small/ runs have 1847-1902).",
              run);

@@ -38,6 +38,8 @@ int run(const std::vector<std::string>& argv) {
 
   nlohmann::json j;
   j["params_total"] = P;
+  j["vocab"] = d.vocab;
+  j["vocab_source"] = m.vocab_source;
   j["params"] = {{"decoder", p_dec},
                  {"decoder_embed_tokens", embed},
                  {"decoder_lm_head", embed},
@@ -64,7 +66,9 @@ int run(const std::vector<std::string>& argv) {
 RYNN_COMMAND("model info", "parameters, tokens per sample and training memory of a config (no allocation)",
              "usage: rynn model info CONFIG [key.sub=value ...]\n\n"
              "Reads model:, sequence:, vq:, data.image_size and train.batch of CONFIG (docs/model.md) and prints\n"
-             "{params_total, params{...}, tokens_per_vla_sample, tokens_per_wm_sample, train_memory_bytes{weights,\n"
-             "gradients, adamw_state, activations, total}}. Activations are those rynn's decoder keeps for backward\n"
+             "{params_total, vocab, vocab_source, params{...}, tokens_per_vla_sample, tokens_per_wm_sample,\n"
+             "train_memory_bytes{weights, gradients, adamw_state, activations, total}}. The vocabulary is model.vocab\n"
+             "when given, else the run's own (tokenizer/vocab.json beside a run's config.yaml), else the largest the\n"
+             "run's tokenizers can make (sequence.text_vocab + 10 special + vq.codebook + 2 x 256 bins). Activations are those rynn's decoder keeps for backward\n"
              "at batch train.batch and the longer of the two sample kinds; the frozen VQ-GAN is not trained.",
              run);

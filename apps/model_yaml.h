@@ -7,6 +7,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <map>
 #include <set>
 #include <string>
@@ -20,6 +23,8 @@
 #include "train/run_config.h"
 
 namespace rynn::app {
+
+namespace fs = std::filesystem;
 
 struct Reader {
   std::string file;
@@ -66,6 +71,7 @@ struct ModelSpec {
   int64_t grid = 0, image = 0, cams = 2, M = 2, K = 5, D = 7, S = 8, vla = 0, wm = 0, T = 0, B = 8;
   int64_t text = 24, wm_text = 16, pb = 4, ab = 4;
   bool state = true;
+  std::string vocab_source;  // where d.vocab came from (read_model_spec)
 };
 
 inline ModelSpec read_model_spec(const std::string& file, const std::vector<std::string>& overrides = {}) {
@@ -86,7 +92,28 @@ inline ModelSpec read_model_spec(const std::string& file, const std::vector<std:
   d.layers = r.pos("model", "layers", 6);
   d.heads = r.pos("model", "heads", 8);
   d.ffn = r.pos("model", "ffn", 688);
-  d.vocab = r.pos("model", "vocab", 65536);
+  // The vocabulary: model.vocab when given; else a run's own (<run>/tokenizer/vocab.json beside its config.yaml,
+  // written by rynn train); else the largest the run's tokenizers can make: sequence.text_vocab BPE ids + 10 special
+  // + vq.codebook codes + 256 state and 256 action bins (train/tokenizer_set.cpp; a BPE trained on few
+  // instructions stops short of text_vocab, so a run's table is smaller).
+  const fs::path run_vocab = fs::path(file).parent_path() / "tokenizer" / "vocab.json";
+  if (r.root["model"] && r.root["model"]["vocab"]) {
+    d.vocab = r.pos("model", "vocab", 0);
+    m.vocab_source = "model.vocab";
+  } else if (fs::exists(run_vocab)) {
+    try {
+      std::ifstream in(run_vocab);
+      d.vocab = nlohmann::json::parse(in).at("size").get<int64_t>();
+    } catch (const std::exception& e) {
+      rynn::throw_error(run_vocab.string(), ": size: ", e.what());
+    }
+    if (d.vocab <= 0) rynn::throw_error(run_vocab.string(), ": size: must be > 0, got ", d.vocab);
+    m.vocab_source = run_vocab.string();
+  } else {
+    d.vocab = r.pos("sequence", "text_vocab", rynn::train::SequenceCfg{}.text_vocab) + 10 +
+              r.pos("vq", "codebook", 512) + 2 * 256;
+    m.vocab_source = "upper bound: sequence.text_vocab + 10 special + vq.codebook + 2 x 256 bins";
+  }
   d.head_dim = r.get<int64_t>("model", "head_dim", 0);
   d.qk_norm = r.get<bool>("model", "qk_norm", true);
   if (d.head_dim == 0 && d.d_model % d.heads) rynn::throw_error(r.file, ": model.d_model must be a multiple of model.heads");

@@ -99,6 +99,13 @@ TEST(Cli, ModelInfoFollowsBaseAndOverrides) {
     return nlohmann::json::parse(out);
   };
   auto run = info(small + "spatial_continuous.yaml model.vocab=1902");
+  EXPECT_EQ(run["vocab"], 1902);
+  EXPECT_EQ(run["vocab_source"], "model.vocab");
+  // Without model.vocab and outside a run directory: the most the run's tokenizers can make, text_vocab 512 +
+  // 10 special + 1024 codes (vq.yaml) + 256 state + 256 action bins.
+  auto bound = info(small + "spatial_continuous.yaml");
+  EXPECT_EQ(bound["vocab"], 512 + 10 + 1024 + 512);
+  EXPECT_EQ(bound["vocab_source"].get<std::string>().rfind("upper bound", 0), 0u) << bound["vocab_source"];
   auto base = info(small + "vq.yaml");
   auto narrower = info(small + "vq.yaml vq.channels=8");
   EXPECT_EQ(run["params"]["vq_gan_frozen"], base["params"]["vq_gan_frozen"]);

@@ -228,6 +228,27 @@ static int64_t head_params(const fs::path& run) {
   return nlohmann::json::parse(std::ifstream(o)).at("params").at("action_head").get<int64_t>();
 }
 
+// Without model.vocab, `rynn model info` on a run's config.yaml takes the run's own vocabulary (the rows of its
+// embedding table, tokenizer/vocab.json); its decoder parameters then equal those of the run's checkpoint.
+TEST(TrainCli, ModelInfoTakesARunsOwnVocabulary) {
+  fs::path run = work() / "runs" / "straight";
+  ASSERT_TRUE(fs::exists(run / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
+  const int64_t size = nlohmann::json::parse(std::ifstream(run / "tokenizer" / "vocab.json")).at("size").get<int64_t>();
+  fs::path o = work() / "info_own_vocab.json";
+  ASSERT_EQ(std::system((bin() + " model info " + (run / "config.yaml").string() + " > " + o.string() + " 2> /dev/null").c_str()), 0);
+  auto j = nlohmann::json::parse(std::ifstream(o));
+  EXPECT_EQ(j.at("vocab").get<int64_t>(), size);
+  EXPECT_EQ(j.at("vocab_source").get<std::string>(), (run / "tokenizer" / "vocab.json").string());
+  // The embedding table and the LM head are vocab x d_model each; the checkpoint's header names their shape.
+  const std::string header = weight_names(run);
+  const std::string want = "\"shape\":[" + std::to_string(size) + ",";
+  const auto at = header.find("model.embed_tokens.weight");
+  ASSERT_NE(at, std::string::npos) << header.substr(0, 300);
+  const std::string entry = header.substr(at, header.find('}', at) - at);  // this tensor's own fields
+  EXPECT_NE(entry.find(want), std::string::npos) << entry;
+  EXPECT_EQ(j.at("params").at("decoder_embed_tokens").get<int64_t>() % size, 0);
+}
+
 // model.head_state: the Action Transformer gets the normalised state as a token. A run trains with it, its
 // checkpoint holds action_head.state_proj, and rynn eval acts with it (the policy passes the state: a head that
 // takes the state and gets none is an error). Without sequence.state it is one config error.
