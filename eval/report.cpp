@@ -101,6 +101,7 @@ json progress_json(const sim::Progress& p) {
           {"goals_met", p.goals_met()},
           {"first_moved", p.first_moved.empty() ? json(nullptr) : json(p.first_moved)},
           {"wrong_first", p.wrong_first()},
+          {"distractor_moved", p.distractor_moved.empty() ? json(nullptr) : json(p.distractor_moved)},
           {"goals", goals}};
 }
 
@@ -222,7 +223,7 @@ std::string report_markdown(const EvalReport& r) {
            << " | " << t.stats.reached << " | " << t.stats.lifted << " | " << t.stats.wrong_first << " |\n";
       md << "\nreached: the grip site came within " << num(100 * sim::kReachedM, "%.0f")
          << " cm of the first unmet goal's object (or handle, button); lifted: that object rose "
-         << num(100 * sim::kLiftedM, "%.0f") << " cm above its start (a finished episode counts as both); wrong "
+         << num(100 * sim::kLiftedM, "%.0f") << " cm above its start (an episode whose goals all hold counts as both); wrong "
          << "object first: the first object to move " << num(100 * sim::kMovedM, "%.0f")
          << " cm is none the goals name. Counts of trials.\n";
       if (!s.settings.empty()) {

@@ -87,7 +87,7 @@ SuccessStats summarize(const std::vector<EpisodeResult>& episodes) {
     s.diverged += e.diverged;
     const std::string stage = e.progress.stage();
     s.reached += stage != "none";
-    s.lifted += stage == "lifted" || stage == "done";
+    s.lifted += stage == "lifted" || stage == "done" || stage == "disturbed";
     s.wrong_first += e.progress.wrong_first();
     steps += e.length;
     pol += e.policy_s;

@@ -63,7 +63,8 @@ struct EpisodeResult {
 // Success statistics of a group of episodes.
 struct SuccessStats {
   int successes = 0, trials = 0, diverged = 0;
-  // Progress::stage() of the episodes: at least "reached" / at least "lifted" ("done" counts as both);
+  // Progress::stage() of the episodes: at least "reached" / at least "lifted" ("done" and "disturbed" count as
+  // both);
   // wrong_first: the first object moved is none the goals name.
   int reached = 0, lifted = 0, wrong_first = 0;
   double success_rate = 0;

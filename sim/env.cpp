@@ -294,13 +294,18 @@ Observation Env::observe() {
 
 bool Env::success() const {
   if (diverged_ || init_ < 0) return false;
-  for (const auto& n : def_.distractors) {
-    auto p = body_pos(n), p0 = start_pos(n);
-    if (std::hypot(p[0] - p0[0], p[1] - p0[1]) > 0.02) return false;
-  }
+  if (!moved_distractor().empty()) return false;
   for (const auto& g : def_.goals)
     if (!goal_met(*this, g)) return false;
   return true;
+}
+
+std::string Env::moved_distractor() const {
+  for (const auto& n : def_.distractors) {
+    auto p = body_pos(n), p0 = start_pos(n);
+    if (std::hypot(p[0] - p0[0], p[1] - p0[1]) > 0.02) return n;
+  }
+  return {};
 }
 
 std::array<double, 3> Env::body_pos(const std::string& b) const {

@@ -54,6 +54,9 @@ class Env {
   Observation step(const std::vector<float>& action);  // after divergence: no-op, returns the last obs
   Observation observe();                               // current observation (renders)
   bool success() const;
+  // The first of the task's distractors that moved more than 2 cm on the table from its start (which fails the
+  // trial, as in the SO100 with-distractor settings); empty when none did.
+  std::string moved_distractor() const;
   bool diverged() const { return diverged_; }
   int t() const { return t_; }
   int init_index() const { return init_; }

@@ -30,7 +30,7 @@ std::string Progress::stage() const {
     if (g.pick && g.lift_m > kLiftedM) return "lifted";
     return g.reach_m < kReachedM ? "reached" : "none";
   }
-  return "done";
+  return distractor_moved.empty() ? "done" : "disturbed";
 }
 
 bool Progress::wrong_first() const {
@@ -62,6 +62,7 @@ void ProgressTracker::update(const Env& env) {
     if (gp.pick) gp.lift_m = std::max(gp.lift_m, env.body_pos(g.obj)[2] - env.start_pos(g.obj)[2]);
     gp.met = goal_met(env, g);
   }
+  if (p_.distractor_moved.empty()) p_.distractor_moved = env.moved_distractor();
   if (p_.first_moved.empty()) {
     double most = kMovedM;  // when two pass the threshold in one step, the one that moved further
     for (const auto& n : movable_) {

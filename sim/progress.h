@@ -28,9 +28,10 @@ struct GoalProgress {
 struct Progress {
   std::vector<GoalProgress> goals;  // in TaskDef::goals order
   std::string first_moved;          // first movable object to move > kMovedM; empty when none did
+  std::string distractor_moved;     // the first distractor that moved (Env::moved_distractor); empty when none
   int goals_met() const;
-  // The furthest stage of the first goal not met: "none", "reached", "lifted" (pick goals only), or "done"
-  // when every goal holds.
+  // The furthest stage of the first goal not met: "none", "reached", "lifted" (pick goals only); when every goal
+  // holds, "done", or "disturbed" if a distractor moved on the way (the trial fails: Env::success).
   std::string stage() const;
   // first_moved is set and is none of the goals' objects (for a drawer or button goal: any object).
   bool wrong_first() const;

@@ -116,6 +116,7 @@ TEST(Report, JsonMarkdownAndPlots) {
   EXPECT_EQ(e7.at("first_moved"), "plate");
   EXPECT_TRUE(e7.at("wrong_first").get<bool>());
   EXPECT_EQ(e7.at("goals_met").get<int>(), 0);
+  EXPECT_TRUE(e7.at("distractor_moved").is_null());
   EXPECT_DOUBLE_EQ(e7.at("goals").at(0).at("reach_m").get<double>(), 0.2);
   const auto& e8 = t0.at("episodes").at(8).at("progress");
   EXPECT_EQ(e8.at("stage"), "lifted");

@@ -5,6 +5,8 @@
 #include "sim/env.h"
 #include "sim/progress.h"
 
+#include <mujoco/mujoco.h>
+
 using namespace rynn::sim;
 
 namespace {
@@ -88,6 +90,9 @@ TEST(SimProgress, StageAndWrongObjectRules) {
   EXPECT_EQ(p.stage(), "lifted");
   p.goals[0].met = true;
   EXPECT_EQ(p.stage(), "done");
+  p.distractor_moved = "lemon";
+  EXPECT_EQ(p.stage(), "disturbed");
+  p.distractor_moved.clear();
   // Two goals, the first met: the stage is the second's.
   p.goals.push_back({"button", 0.03, 0.0, false, false});
   EXPECT_EQ(p.goals_met(), 1);
@@ -99,4 +104,36 @@ TEST(SimProgress, StageAndWrongObjectRules) {
   EXPECT_TRUE(p.wrong_first());
   p.first_moved = "bowl";
   EXPECT_FALSE(p.wrong_first());
+}
+
+// SO100 with distractors: the expert finishes without touching them ("done"); with a distractor then pushed
+// 5 cm along the table the goals still hold, but the trial fails (Env::success) and the stage says why.
+TEST(SimProgress, MovedDistractorIsDisturbedNotDone) {
+  auto env = Env::make("so100_block", 2, 0);
+  ASSERT_FALSE(env->def().distractors.empty());
+  Observation o = env->reset(5);
+  auto expert = make_expert(*env, 7);
+  ProgressTracker tr(*env);
+  for (int t = 0; t < env->info().max_steps && !env->success(); ++t) {
+    o = env->step(expert->act(o));
+    tr.update(*env);
+  }
+  ASSERT_TRUE(env->success());
+  EXPECT_EQ(tr.progress().stage(), "done");
+  EXPECT_TRUE(tr.progress().distractor_moved.empty());
+
+  const std::string d = env->def().distractors[0];
+  const mjModel* m = env->model();
+  const int body = mj_name2id(m, mjOBJ_BODY, d.c_str());
+  ASSERT_GE(body, 0);
+  const int qadr = m->jnt_qposadr[m->body_jntadr[body]];  // its free joint: x, y, z, quaternion
+  std::vector<double> s = env->sim_state();
+  s[1 + qadr] += 0.05;  // sim_state = [time, qpos, qvel]
+  env->set_sim_state(s);
+  tr.update(*env);
+  EXPECT_EQ(env->moved_distractor(), d);
+  EXPECT_FALSE(env->success());
+  EXPECT_EQ(tr.progress().distractor_moved, d);
+  EXPECT_EQ(tr.progress().goals_met(), (int)tr.progress().goals.size());
+  EXPECT_EQ(tr.progress().stage(), "disturbed");
 }
