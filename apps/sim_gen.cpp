@@ -1,4 +1,4 @@
-// needs: sim data
+// needs: sim data train
 // rynn sim gen: scripted-expert demonstrations of sim tasks, written as LIBERO HDF5 files or a LeRobot dataset.
 #include <chrono>
 #include <cstdio>
@@ -8,11 +8,9 @@
 
 #include "apps/command.h"
 #include "core/check.h"
-#include "data/episode.h"
-#include "data/lerobot.h"
-#include "data/libero.h"
 #include "sim/env.h"
 #include "sim/rollout.h"
+#include "train/dataset.h"
 
 namespace {
 
@@ -37,29 +35,6 @@ std::vector<int> parse_tasks(const std::string& s, int n, const std::string& sui
     out.push_back(v);
   }
   return out;
-}
-
-// The sim's record -> the data library's episode (images top row first, as both use).
-rynn::data::Episode to_episode(const rynn::sim::EpisodeRecord& r, const rynn::sim::Env& env) {
-  rynn::data::Episode e;
-  e.instruction = env.info().instruction;
-  e.length = r.length;
-  e.height = r.obs.empty() ? 0 : r.obs[0].height;
-  e.width = r.obs.empty() ? 0 : r.obs[0].width;
-  e.state_dim = static_cast<int>(r.obs[0].state.size());
-  e.action_dim = static_cast<int>(r.actions[0].size());
-  e.joint_dim = static_cast<int>(r.obs[0].joint_states.size());
-  e.sim_state_dim = static_cast<int>(r.sim_states[0].size());
-  for (int t = 0; t < r.length; ++t) {
-    const auto& o = r.obs[t];
-    e.front.insert(e.front.end(), o.front.begin(), o.front.end());
-    e.wrist.insert(e.wrist.end(), o.wrist.begin(), o.wrist.end());
-    e.state.insert(e.state.end(), o.state.begin(), o.state.end());
-    e.joint_states.insert(e.joint_states.end(), o.joint_states.begin(), o.joint_states.end());
-    e.actions.insert(e.actions.end(), r.actions[t].begin(), r.actions[t].end());
-    e.sim_states.insert(e.sim_states.end(), r.sim_states[t].begin(), r.sim_states[t].end());
-  }
-  return e;
 }
 
 }  // namespace
@@ -107,58 +82,50 @@ RYNN_COMMAND(
         throw_error("rynn sim gen: suite '", suite, "' (SO100 arm) has no 8-D LIBERO state; use --format lerobot");
       if (!dry && format == "lerobot" && std::filesystem::exists(out))
         throw_error("rynn sim gen: ", out, ": exists; a LeRobot dataset needs a new directory");
-      if (!dry && format == "libero") std::filesystem::create_directories(out);
 
       nlohmann::json summary = {{"suite", suite}, {"seed", seed}, {"dry_run", dry}, {"tasks", nlohmann::json::array()}};
-      if (!dry) summary["format"] = format, summary["out"] = out, summary["res"] = res;
-      std::vector<data::Episode> all;  // lerobot: every task's episodes in one dataset
       int total_ok = 0, total_tries = 0;
-      for (int id : ids) {
-        auto env = sim::Env::make(suite, id, dry ? 0 : res);
-        if (args.has("--shared-layouts")) env->share_demo_layouts();
-        const auto& info = env->info();
-        std::vector<data::Episode> eps;
-        int tries = 0, ok = 0;
-        const int budget = dry ? inits : sim::demo_attempt_budget(demos);
-        for (int k = 0; k < budget && (dry || ok < demos); ++k) {
-          auto expert = sim::make_expert(*env, sim::demo_expert_seed(seed, id, k));
-          sim::RolloutOptions opt;
-          opt.record = !dry;
-          opt.demo_init = !dry;
-          opt.exec_noise = exec_noise;
-          opt.exec_noise_seed = sim::demo_noise_seed(seed, id, k);
-          const int init = dry ? k : sim::demo_init_index(seed, k);
-          auto rec = sim::run_episode(*env, *expert, init, opt);
-          ++tries;
-          if (rec.success) {
-            ++ok;
-            if (!dry) eps.push_back(to_episode(rec, *env));
-          }
-          std::fprintf(stderr, "\r%s/%d %-40s %s %d/%d (%d tried)   ", suite.c_str(), id, info.name.c_str(),
-                       dry ? "success" : "demos", ok, dry ? inits : static_cast<int>(demos), tries);
-        }
-        std::fprintf(stderr, "\n");
-        nlohmann::json tj = {{"id", id}, {"name", info.name}, {"instruction", info.instruction}, {"tried", tries},
-                             {"succeeded", ok}, {"expert_success_rate", tries ? double(ok) / tries : 0.0}};
-        if (!dry && format == "libero") {
-          const std::string path = (std::filesystem::path(out) / (info.name + "_demo.hdf5")).string();
-          data::LiberoWriteOptions lo;
-          lo.env_name = "rynn_sim_" + suite;
-          lo.problem_name = "rynn_" + suite + "_" + info.name;
-          lo.bddl_file_name = suite + "/" + info.name + ".bddl";
-          if (!eps.empty()) data::write_libero(path, eps, lo);
-          tj["file"] = eps.empty() ? "" : path;
-        }
-        tj["demos"] = static_cast<int>(eps.size());
-        if (!dry && format == "lerobot")
-          for (auto& e : eps) all.push_back(std::move(e));
+      auto add_task = [&](const sim::TaskInfo& info, int tries, int ok) {
+        summary["tasks"].push_back({{"id", info.id}, {"name", info.name}, {"instruction", info.instruction}, {"tried", tries},
+                                    {"succeeded", ok}, {"expert_success_rate", tries ? double(ok) / tries : 0.0}});
         total_ok += ok;
         total_tries += tries;
-        summary["tasks"].push_back(tj);
-      }
-      if (!dry && format == "lerobot") {
-        if (all.empty()) throw_error("rynn sim gen: no successful episodes to write");
-        data::write_lerobot(out, all, sim::kControlHz, infos[0].action_dim == 7 ? "panda" : "so100");
+      };
+      if (dry) {
+        // The expert from the first --inits evaluation states, nothing rendered or recorded.
+        for (int id : ids) {
+          auto env = sim::Env::make(suite, id, 0);
+          int ok = 0;
+          for (int k = 0; k < inits; ++k) {
+            auto expert = sim::make_expert(*env, sim::demo_expert_seed(seed, id, k));
+            sim::RolloutOptions opt;
+            opt.record = false;
+            opt.exec_noise = exec_noise;
+            opt.exec_noise_seed = sim::demo_noise_seed(seed, id, k);
+            ok += sim::run_episode(*env, *expert, k, opt).success;
+            std::fprintf(stderr, "\r%s/%d %-40s success %d/%d (%d tried)   ", suite.c_str(), id, env->info().name.c_str(), ok,
+                         inits, k + 1);
+          }
+          std::fprintf(stderr, "\n");
+          add_task(env->info(), inits, ok);
+        }
+      } else {
+        // The demos a run makes on first use (train::generate_demos): the same files for the same seed.
+        summary["format"] = format, summary["out"] = out, summary["res"] = res;
+        train::DemoGenOptions opt;
+        opt.suite = suite;
+        opt.tasks.assign(ids.begin(), ids.end());
+        opt.demos = demos;
+        opt.res = res;
+        opt.seed = seed;
+        opt.format = format;
+        opt.shared_layouts = args.has("--shared-layouts");
+        opt.exec_noise = exec_noise;
+        for (const auto& r : train::generate_demos(out, opt)) {
+          add_task(infos.at(r.task), (int)r.attempts, (int)r.successes);
+          summary["tasks"].back()["file"] = r.file;
+          summary["tasks"].back()["demos"] = r.successes;
+        }
       }
       summary["expert_success_rate"] = total_tries ? double(total_ok) / total_tries : 0.0;
       summary["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

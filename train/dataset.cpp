@@ -83,15 +83,19 @@ std::vector<DemoGenTaskResult> generate_demos(const std::string& out_dir, const 
       if (!opt.quiet) bar.update(++done, res.name);
     }
     if (opt.format == "libero") {
-      res.file = (fs::path(out_dir) / (res.name + "_demo.hdf5")).string();
-      data::write_libero(res.file, eps, {"rynn_" + opt.suite, res.name, res.name + ".bddl"});
+      if (!eps.empty()) {  // a task whose expert never succeeded gets no file (file stays empty)
+        res.file = (fs::path(out_dir) / (res.name + "_demo.hdf5")).string();
+        data::write_libero(res.file, eps, {"rynn_sim_" + opt.suite, "rynn_" + opt.suite + "_" + res.name,
+                                           opt.suite + "/" + res.name + ".bddl"});
+      }
     } else {
       for (auto& e : eps) lerobot_eps.push_back(std::move(e));
     }
     results.push_back(res);
   }
   if (opt.format == "lerobot") {
-    data::write_lerobot(out_dir, lerobot_eps, sim::kControlHz, "rynn_" + opt.suite);
+    if (lerobot_eps.empty()) throw_error("suite ", opt.suite, ": the expert succeeded in no episode; nothing to write");
+    data::write_lerobot(out_dir, lerobot_eps, sim::kControlHz, all[0].action_dim == 7 ? "panda" : "so100");
     for (auto& r : results) r.file = out_dir;
   }
   if (!opt.quiet) bar.finish();
@@ -133,7 +137,10 @@ void ensure_dataset(const DataConfig& cfg, const std::string& where) {
   // Generate into a temporary directory and rename: an interrupted generation leaves no half dataset.
   std::string tmp = cfg.path + ".partial";
   fs::remove_all(tmp);
-  generate_demos(tmp, opt);
+  for (const auto& r : generate_demos(tmp, opt))
+    if (r.successes == 0)
+      throw_error(where, ": data.generate_suite: the ", cfg.generate_suite, " expert solved task ", r.task, " (", r.name,
+                  ") in none of ", r.attempts, " attempts; no demos to train on");
   fs::create_directories(fs::path(cfg.path).parent_path().empty() ? "." : fs::path(cfg.path).parent_path());
   fs::remove_all(cfg.path);
   fs::rename(tmp, cfg.path);

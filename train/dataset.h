@@ -27,7 +27,8 @@ struct DemoGenTaskResult {
 };
 // Runs the suite's scripted expert from fresh demo layouts (sim::demo_init_index; never the 50 evaluation
 // states) until `demos` successful episodes per task (at most sim::demo_attempt_budget attempts), and writes one
-// LIBERO file per task (<task_name>_demo.hdf5) or one LeRobot dataset.
+// LIBERO file per task (<task_name>_demo.hdf5; none for a task without a success) or one LeRobot dataset (an
+// error when no episode succeeded). `rynn sim gen` and a run's first use (ensure_dataset) both call this.
 std::vector<DemoGenTaskResult> generate_demos(const std::string& out_dir, const DemoGenOptions& opt);
 
 // True when `path` holds a dataset (a LIBERO file, a directory of them, or a LeRobot dataset).
