@@ -59,7 +59,7 @@ class Predictor : public rynn::eval::FramePredictor, public rynn::eval::FrameRef
 int run(const std::vector<std::string>& argv) {
   using namespace rynn;
   app::Args a("eval", argv, {"--suite", "--tasks", "--trials", "--head", "--out", "--videos", "--replan", "--threads", "--open-loop",
-                                 "--open-loop-stride", "--open-loop-until", "--starts"},
+                                 "--open-loop-stride", "--open-loop-until", "--starts", "--decode"},
               {"--wm-only", "--policy-only", "--blind"});
   if (a.positional().size() != 1) throw_error("rynn eval: expected one RUN_DIR (see rynn eval --help)");
   const std::string starts = a.get("--starts", "eval");  // checked before any work
@@ -72,10 +72,14 @@ int run(const std::vector<std::string>& argv) {
   rep.run = run.dir;
   std::string head = a.get("--head", cfg.model.head);
   if (head != "continuous" && head != "discrete") throw_error("rynn eval: --head must be continuous or discrete");
+  std::string decode = a.get("--decode", "auto");
+  if (decode != "auto" && decode != "parallel" && decode != "causal")
+    throw_error("rynn eval: --decode must be auto, parallel or causal, got '", decode, "'");
+  if (decode == "auto") decode.clear();
   rep.meta = {{"head", head}, {"chunk", cfg.sequence.chunk}, {"checkpoint_step", run.step},
               {"wrist", cfg.sequence.wrist}, {"state", cfg.sequence.state}, {"history", cfg.sequence.history},
               {"action_mask", cfg.sequence.action_mask}, {"blind", a.has("--blind")},
-              {"action_decode", head == "discrete" ? train::decode_mode_name(train::discrete_decode_mode(cfg)) : "continuous"}};
+              {"action_decode", head == "discrete" ? train::decode_mode_name(train::decode_mode(cfg, decode)) : "continuous"}};
   nlohmann::json summary;
   std::vector<data::Episode> eps;
   auto episodes = [&]() -> const std::vector<data::Episode>& {
@@ -99,7 +103,7 @@ int run(const std::vector<std::string>& argv) {
     } else {
       for (auto [name, ids] : {std::pair{"val", per_task(run.val_episodes)}, std::pair{"train", per_task(run.train_episodes)}}) {
         if (ids.empty()) continue;
-        ol[name] = train::open_loop_json(train::open_loop_actions(run, episodes(), ids, ol_stride, {head, 0, a.has("--blind")}, ol_until));
+        ol[name] = train::open_loop_json(train::open_loop_actions(run, episodes(), ids, ol_stride, {head, 0, a.has("--blind"), decode}, ol_until));
         ol[name]["episodes"] = ids;
         // The floor a policy must beat: the training episodes' median trajectory, blind to every observation.
         auto mt = train::median_trajectory_error(episodes(), run.train_episodes, ids, *run.tok.action_bins,
@@ -133,6 +137,7 @@ int run(const std::vector<std::string>& argv) {
     po.head = head;
     po.replan = a.get_int("--replan", cfg.eval.replan);
     po.blind = a.has("--blind");
+    po.decode = decode;
     if (po.blind) ro.video_note = "[blind: not given to the policy]";
     auto factory = [&](const eval::PolicyRequest& r) -> std::unique_ptr<sim::Policy> {
       return std::make_unique<train::ModelPolicy>(run, r.task.instruction, po);
@@ -218,12 +223,16 @@ RYNN_COMMAND("eval", "evaluate a trained run: success rate, world-model metrics,
              "usage: rynn eval RUN_DIR [--suite S] [--tasks 0,3] [--trials N] [--head continuous|discrete]\n"
              "                 [--wm-only | --policy-only] [--blind] [--replan n] [--videos N] [--threads 2] [--open-loop 4]\n"
              "                 [--open-loop-stride 5] [--open-loop-until T] [--starts eval|train|val]\n"
+             "                 [--decode auto|parallel|causal]\n"
              "                 [--out DIR]\n"
              "Closed loop (LIBERO protocol): per task N trials from the fixed initial states, 10 wait steps, then\n"
              "the policy until success or the step limit; chunks execute open-loop (or re-plan every n steps).\n"
              "--trials 0 skips the closed loop (an open-loop probe alone). --starts train|val starts the trials from\n"
              "the first recorded states of the run's training (or held-out) episodes instead of the evaluation states:\n"
              "the layouts it learnt from, against new ones (default eval).\n"
+             "--decode: how a discrete head decodes its K action blocks. auto (default): as it was trained, all at once\n"
+             "under the action mask, or block by block under the causal mask (sequence.action_mask: false); parallel /\n"
+             "causal force one (a diagnosis: a model decoded under another mask than it learnt with).\n"
              "World model: held-out episodes rolled out autoregressively with the true actions, compared with the\n"
              "truth and with the VQ reconstruction (PSNR, SSIM, lpips_proxy, fvd_proxy: proxies use a fixed filter\n"
              "bank, not published LPIPS/FVD). --blind blanks the instruction (the instruction-blind ablation).\n"

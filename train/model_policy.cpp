@@ -14,6 +14,13 @@ nn::DecodeMode discrete_decode_mode(const RunConfig& cfg) {
   return cfg.sequence.action_mask ? nn::DecodeMode::Parallel : nn::DecodeMode::Causal;
 }
 
+nn::DecodeMode decode_mode(const RunConfig& cfg, const std::string& name) {
+  if (name.empty()) return discrete_decode_mode(cfg);
+  if (name == "parallel") return nn::DecodeMode::Parallel;
+  if (name == "causal") return nn::DecodeMode::Causal;
+  throw_error("discrete decoding must be parallel or causal, got '", name, "'");
+}
+
 const char* decode_mode_name(nn::DecodeMode m) {
   switch (m) {
     case nn::DecodeMode::Parallel: return "parallel";
@@ -81,7 +88,7 @@ std::vector<std::vector<float>> ModelPolicy::predict_chunk(const sim::Observatio
     spec.value_lo = r.begin;
     spec.value_hi = r.end;
     // Under the mask the run was trained with (a causal model never saw a block without its predecessors).
-    auto res = nn::decode_actions(run_.model->decoder, tid, spec, discrete_decode_mode(run_.cfg), true);
+    auto res = nn::decode_actions(run_.model->decoder, tid, spec, decode_mode(run_.cfg, opt_.decode), true);
     auto toks = res.tokens.to_vector_i64();
     for (int k = 0; k < K; ++k) {
       std::vector<int32_t> bins(D);

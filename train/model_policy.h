@@ -25,7 +25,11 @@ struct ModelPolicyOptions {
   std::string head;        // "continuous" | "discrete" | "" (the run's model.head)
   int64_t replan = 0;      // 0: execute each chunk to its end
   bool blind = false;      // instruction text blanked (the instruction-blind ablation)
+  std::string decode;      // discrete head: "" (the run's, discrete_decode_mode), "parallel" or "causal"
 };
+// The decoding of a discrete-head policy: `name` "" gives the run's (discrete_decode_mode), else "parallel" or
+// "causal" (a diagnosis: decode a model under another mask than it was trained with); rynn::Error otherwise.
+nn::DecodeMode decode_mode(const RunConfig& cfg, const std::string& name);
 
 class ModelPolicy : public sim::Policy {
  public:

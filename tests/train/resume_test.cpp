@@ -321,4 +321,11 @@ TEST(TrainCli, DiscreteCausalRunDecodesAsItWasTrained) {
     EXPECT_GT(j.at("open_loop_l1").get<double>(), 0.0);
     EXPECT_TRUE(j.at("success_rate").is_number());
   }
+  // --decode forces one decoding (the causal run decoded under the action mask), and rejects anything else.
+  fs::path out = work() / "eval_discrete_forced";
+  ASSERT_EQ(sh(bin() + " eval " + (work() / "runs" / "discrete_mask_false").string() +
+               " --policy-only --trials 0 --open-loop 1 --decode parallel --out " + out.string()),
+            0);
+  EXPECT_EQ(nlohmann::json::parse(std::ifstream(out / "report.json")).at("meta").at("action_decode"), "parallel");
+  EXPECT_NE(sh(bin() + " eval " + (work() / "runs" / "discrete_mask_false").string() + " --decode sideways --out " + out.string()), 0);
 }
