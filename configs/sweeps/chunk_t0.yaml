@@ -1,5 +1,5 @@
 # Paper ablation (Fig. 5b, Tab. 3 of docs/RESULTS.md) on one task: action mask vs plain causal mask at chunk
-# lengths K 1, 5, 20; the K 10 rows are task0-discrete_mask / task0-discrete_causal of ./task0.yaml.
+# lengths K 1, 5, 20 (K 1: one row, the masks are the same there); the K 10 rows are task0-discrete_mask / task0-discrete_causal of ./task0.yaml.
 # First row: the continuous baseline at K 5 (t0_long, 65%, is K 10), which isolates the chunk length from
 # the task count in the two-task runs of docs/RESULTS.md (Goal and Object configs use K 5).
 # Rows run in order; a stopped sweep resumes where it stopped. Each row ~50 min training on one thread
@@ -26,7 +26,7 @@ runs:
     overrides: {sequence.chunk: 20, model.head: discrete, model.alpha: 0.0}
   - name: discrete_causal_k20
     overrides: {sequence.chunk: 20, model.head: discrete, model.alpha: 0.0, sequence.action_mask: false}
+  # K 1 has one action block, so the action mask blocks nothing and equals the causal mask (test
+  # Mask.ChunkOfOneIsCausalUnderTheActionMask): one row stands for both.
   - name: discrete_mask_k1
     overrides: {sequence.chunk: 1, model.head: discrete, model.alpha: 0.0}
-  - name: discrete_causal_k1
-    overrides: {sequence.chunk: 1, model.head: discrete, model.alpha: 0.0, sequence.action_mask: false}
