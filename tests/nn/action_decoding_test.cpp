@@ -23,6 +23,17 @@ DecoderConfig tiny() {
   c.init_std = 0.2f;  // peaky logits: greedy choices far from ties
   return c;
 }
+// 4 blocks of 3 values in ids [10, 42), start 60 and end 61, in tiny()'s 64-id vocabulary.
+ActionDecodeSpec four_blocks_of_three() {
+  ActionDecodeSpec spec;
+  spec.blocks = 4;
+  spec.dims = 3;
+  spec.start_id = 60;
+  spec.end_id = 61;
+  spec.value_lo = 10;
+  spec.value_hi = 42;
+  return spec;
+}
 Tensor random_ids(int64_t B, int64_t T, int64_t V, Rng& rng) {
   std::vector<int64_t> v(B * T);
   for (auto& x : v) x = rng.randint(V);
@@ -77,13 +88,7 @@ TEST(ActionDecoding, ParallelEqualsBlockByBlockWithAndWithoutCache) {
   Rng rng(11);
   Decoder m(tiny(), rng);
   m.eval();
-  ActionDecodeSpec spec;
-  spec.blocks = 4;
-  spec.dims = 3;
-  spec.start_id = 60;
-  spec.end_id = 61;
-  spec.value_lo = 10;
-  spec.value_hi = 42;
+  const ActionDecodeSpec spec = four_blocks_of_three();
   Tensor prefix = random_ids(2, 9, 60, rng);
   auto seq_nc = decode_actions(m, prefix, spec, DecodeMode::BlockByBlock, false);
   auto seq_c = decode_actions(m, prefix, spec, DecodeMode::BlockByBlock, true);
@@ -110,13 +115,7 @@ TEST(ActionDecoding, CausalModeEqualsGreedyUnderThePlainCausalMask) {
   Rng rng(12);
   Decoder m(tiny(), rng);
   m.eval();
-  ActionDecodeSpec spec;
-  spec.blocks = 4;
-  spec.dims = 3;
-  spec.start_id = 60;
-  spec.end_id = 61;
-  spec.value_lo = 10;
-  spec.value_hi = 42;
+  const ActionDecodeSpec spec = four_blocks_of_three();
   const int64_t B = 2, P = 9, K = spec.blocks, D = spec.dims;
   Tensor prefix = random_ids(B, P, 60, rng);
   auto causal_nc = decode_actions(m, prefix, spec, DecodeMode::Causal, false);
