@@ -66,8 +66,8 @@ int run(const std::vector<std::string>& argv) {
   ds.dims = D;
   ds.start_id = V - 2;
   ds.end_id = V - 1;
-  double t_seq = median_s(reps, [&] {
-    rynn::nn::decode_actions(m.decoder, prompt, ds, rynn::nn::DecodeMode::BlockByBlock, true);
+  double t_seq = median_s(reps, [&] {  // block by block, as a run trained with the causal mask acts
+    rynn::nn::decode_actions(m.decoder, prompt, ds, rynn::nn::DecodeMode::Causal, true);
   });
   double t_par = median_s(reps, [&] {
     rynn::nn::decode_actions(m.decoder, prompt, ds, rynn::nn::DecodeMode::Parallel, true);
@@ -120,7 +120,8 @@ RYNN_COMMAND("bench infer", "action frequency (Hz) of continuous / discrete chun
              "usage: rynn bench infer --config CONFIG [key.sub=value ...] [--threads N] [--reps 3] [--seed 0]\n\n"
              "Builds the action-world model of CONFIG (docs/model.md; random weights) and times, on one prompt:\n"
              "a continuous chunk (decoder over the prompt + Action Transformer), a discrete chunk decoded block by\n"
-             "block and with all K blocks in parallel (KV cache, action mask), and one world-model frame (greedy\n"
+             "block (causal mask, as a run trained without the action mask acts) and with all K blocks in parallel\n"
+             "(action mask; both with a KV cache), and one world-model frame (greedy\n"
              "image tokens for every camera + VQ-GAN decode). Hz = K actions / chunk time.\n"
              "CONFIG may be a run config: base: is followed and key.sub=value overrides apply as for rynn train.\n"
              "The vocabulary (the rows of the embedding table) is model.vocab when given, else the run's own\n"
