@@ -76,6 +76,8 @@ int run(const std::vector<std::string>& argv) {
   if (decode != "auto" && decode != "parallel" && decode != "causal")
     throw_error("rynn eval: --decode must be auto, parallel or causal, got '", decode, "'");
   if (decode == "auto") decode.clear();
+  if (!decode.empty() && head != "discrete")
+    throw_error("rynn eval: --decode ", decode, ": only a discrete head decodes action blocks (this one is ", head, ")");
   rep.meta = {{"head", head}, {"chunk", cfg.sequence.chunk}, {"checkpoint_step", run.step},
               {"wrist", cfg.sequence.wrist}, {"state", cfg.sequence.state}, {"history", cfg.sequence.history},
               {"action_mask", cfg.sequence.action_mask}, {"blind", a.has("--blind")},

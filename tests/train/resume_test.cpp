@@ -328,4 +328,5 @@ TEST(TrainCli, DiscreteCausalRunDecodesAsItWasTrained) {
             0);
   EXPECT_EQ(nlohmann::json::parse(std::ifstream(out / "report.json")).at("meta").at("action_decode"), "parallel");
   EXPECT_NE(sh(bin() + " eval " + (work() / "runs" / "discrete_mask_false").string() + " --decode sideways --out " + out.string()), 0);
+  EXPECT_NE(sh(bin() + " eval " + (work() / "runs" / "straight").string() + " --decode causal --out " + out.string()), 0);  // continuous
 }
