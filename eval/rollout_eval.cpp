@@ -85,9 +85,8 @@ SuccessStats summarize(const std::vector<EpisodeResult>& episodes) {
   for (const auto& e : episodes) {
     s.successes += e.success;
     s.diverged += e.diverged;
-    const std::string stage = e.progress.stage();
-    s.reached += stage != "none";
-    s.lifted += stage == "lifted" || stage == "done" || stage == "disturbed";
+    s.reached += e.progress.reached();
+    s.lifted += e.progress.lifted();
     s.wrong_first += e.progress.wrong_first();
     steps += e.length;
     pol += e.policy_s;

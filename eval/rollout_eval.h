@@ -63,8 +63,7 @@ struct EpisodeResult {
 // Success statistics of a group of episodes.
 struct SuccessStats {
   int successes = 0, trials = 0, diverged = 0;
-  // Progress::stage() of the episodes: at least "reached" / at least "lifted" ("done" and "disturbed" count as
-  // both);
+  // Progress::reached() / lifted() of the episodes (at least that stage);
   // wrong_first: the first object moved is none the goals name.
   int reached = 0, lifted = 0, wrong_first = 0;
   double success_rate = 0;

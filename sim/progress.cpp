@@ -33,6 +33,11 @@ std::string Progress::stage() const {
   return distractor_moved.empty() ? "done" : "disturbed";
 }
 
+bool Progress::lifted() const {
+  const std::string s = stage();
+  return s == "lifted" || s == "done" || s == "disturbed";
+}
+
 bool Progress::wrong_first() const {
   if (first_moved.empty()) return false;
   for (const auto& g : goals)

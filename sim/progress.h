@@ -33,6 +33,8 @@ struct Progress {
   // The furthest stage of the first goal not met: "none", "reached", "lifted" (pick goals only); when every goal
   // holds, "done", or "disturbed" if a distractor moved on the way (the trial fails: Env::success).
   std::string stage() const;
+  bool reached() const { return stage() != "none"; }  // at least "reached"
+  bool lifted() const;                                // at least "lifted": "lifted", "done" or "disturbed"
   // first_moved is set and is none of the goals' objects (for a drawer or button goal: any object).
   bool wrong_first() const;
 };

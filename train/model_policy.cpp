@@ -10,12 +10,8 @@
 
 namespace rynn::train {
 
-nn::DecodeMode discrete_decode_mode(const RunConfig& cfg) {
-  return cfg.sequence.action_mask ? nn::DecodeMode::Parallel : nn::DecodeMode::Causal;
-}
-
 nn::DecodeMode decode_mode(const RunConfig& cfg, const std::string& name) {
-  if (name.empty()) return discrete_decode_mode(cfg);
+  if (name.empty()) return cfg.sequence.action_mask ? nn::DecodeMode::Parallel : nn::DecodeMode::Causal;
   if (name == "parallel") return nn::DecodeMode::Parallel;
   if (name == "causal") return nn::DecodeMode::Causal;
   throw_error("discrete decoding must be parallel or causal, got '", name, "'");
@@ -40,7 +36,7 @@ std::vector<uint8_t> resized(const std::vector<uint8_t>& img, int h, int w, int 
 }  // namespace
 
 ModelPolicy::ModelPolicy(const LoadedRun& run, const std::string& instruction, ModelPolicyOptions opt)
-    : run_(run), opt_(std::move(opt)) {
+    : run_(run), opt_(std::move(opt)), decode_(decode_mode(run.cfg, opt_.decode)) {
   if (opt_.head.empty()) opt_.head = run.cfg.model.head;
   prompt_ = run.tok.prompt_ids(opt_.blind ? "" : instruction);
 }
@@ -88,7 +84,7 @@ std::vector<std::vector<float>> ModelPolicy::predict_chunk(const sim::Observatio
     spec.value_lo = r.begin;
     spec.value_hi = r.end;
     // Under the mask the run was trained with (a causal model never saw a block without its predecessors).
-    auto res = nn::decode_actions(run_.model->decoder, tid, spec, decode_mode(run_.cfg, opt_.decode), true);
+    auto res = nn::decode_actions(run_.model->decoder, tid, spec, decode_, true);
     auto toks = res.tokens.to_vector_i64();
     for (int k = 0; k < K; ++k) {
       std::vector<int32_t> bins(D);

@@ -16,19 +16,18 @@
 
 namespace rynn::train {
 
-// How a discrete-head run's chunk is decoded: all blocks at once under the action mask (Parallel), or one block
-// after another, each seeing the earlier ones, when the run was trained with the plain causal mask (Causal).
-nn::DecodeMode discrete_decode_mode(const RunConfig& cfg);
 const char* decode_mode_name(nn::DecodeMode m);  // "parallel", "block_by_block", "causal"
 
 struct ModelPolicyOptions {
   std::string head;        // "continuous" | "discrete" | "" (the run's model.head)
   int64_t replan = 0;      // 0: execute each chunk to its end
   bool blind = false;      // instruction text blanked (the instruction-blind ablation)
-  std::string decode;      // discrete head: "" (the run's, discrete_decode_mode), "parallel" or "causal"
+  std::string decode;      // discrete head: "" (the run's, see decode_mode), "parallel" or "causal"
 };
-// The decoding of a discrete-head policy: `name` "" gives the run's (discrete_decode_mode), else "parallel" or
-// "causal" (a diagnosis: decode a model under another mask than it was trained with); rynn::Error otherwise.
+// The decoding of a discrete-head policy. `name` "": the run's own, all blocks at once under the action mask
+// (Parallel), or one block after another, each seeing the earlier ones, when the run was trained with the plain
+// causal mask (Causal). "parallel" / "causal": forced (a diagnosis: decode a model under another mask than it
+// was trained with). rynn::Error otherwise.
 nn::DecodeMode decode_mode(const RunConfig& cfg, const std::string& name);
 
 class ModelPolicy : public sim::Policy {
@@ -44,6 +43,7 @@ class ModelPolicy : public sim::Policy {
  private:
   const LoadedRun& run_;
   ModelPolicyOptions opt_;
+  nn::DecodeMode decode_;  // resolved once from opt_.decode
   std::vector<int32_t> prompt_;
   std::deque<tok::Frame> history_;
   std::deque<std::vector<float>> queue_;
