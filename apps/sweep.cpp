@@ -94,16 +94,25 @@ StepResult run_child(const std::vector<std::string>& args, const std::string& lo
 
 int run(const std::vector<std::string>& argv) {
   using namespace rynn;
-  app::Args a("sweep", argv, {}, {"--dry-run", "--no-eval", "--quiet", "--table-only"});
+  app::Args a("sweep", argv, {"--only"}, {"--dry-run", "--no-eval", "--quiet", "--table-only"});
   if (a.positional().empty()) throw_error("rynn sweep: missing SWEEP.yaml (see rynn sweep --help)");
   std::vector<std::string> cli(a.positional().begin() + 1, a.positional().end());
   train::SweepSpec spec = train::load_sweep(a.positional()[0], cli);
   train::Distributed& dist = train::Distributed::get();
+  std::vector<size_t> only;  // empty: every run
+  if (a.has("--only")) only = train::select_runs(spec, a.get("--only", ""));
+  auto selected = [&](const std::string& run) {
+    if (only.empty()) return true;
+    for (size_t i : only)
+      if (spec.runs[i].name == run) return true;
+    return false;
+  };
 
   if (a.has("--dry-run")) {
     if (!dist.is_root()) return 0;
     nlohmann::json runs = nlohmann::json::array();
     for (auto& r : spec.runs) {
+      if (!selected(r.name)) continue;
       auto st = train::inspect_run(r);
       std::string state = !st.mismatch.empty() ? "stale"
                           : st.evaluated       ? "evaluated"
@@ -139,11 +148,12 @@ int run(const std::vector<std::string>& argv) {
   opt.tables = dist.is_root();
   if (dist.world() > 1) opt.label = "sweep rank " + std::to_string(dist.rank());
   if (dist.is_root() && !opt.quiet)
-    std::fprintf(stderr, "sweep %s: %zu runs into %s%s\n", spec.name.c_str(), spec.runs.size(), spec.dir.c_str(),
+    std::fprintf(stderr, "sweep %s: %zu runs into %s%s\n", spec.name.c_str(), only.empty() ? spec.runs.size() : only.size(),
+                 spec.dir.c_str(),
                  dist.world() > 1 ? (" over " + std::to_string(dist.world()) + " ranks").c_str() : "");
   std::vector<train::RunOutcome> done;
   if (!table_only) {
-    auto plan = train::schedule_sweep(spec, dist.world());
+    auto plan = train::schedule_sweep(spec, dist.world(), train::first_use_made, only);
     if (dist.is_root()) done = train::run_sweep(spec, plan.first, hooks, opt);
     dist.barrier();
     for (auto& o : train::run_sweep(spec, plan.per_rank[dist.rank()], hooks, opt)) done.push_back(o);
@@ -160,7 +170,7 @@ int run(const std::vector<std::string>& argv) {
       if (o.run == row.run) j["action"] = {{"train", o.train}, {"eval", o.eval}};
     for (auto& [k, v] : row.metrics) j[k] = v;
     runs.push_back(j);
-    bad += !(row.status == "ok" || (row.status == "trained" && !opt.eval));
+    if (selected(row.run)) bad += !(row.status == "ok" || (row.status == "trained" && !opt.eval));
   }
   if (table_only) bad = 0;  // the table of a sweep in progress: unfinished rows are expected
   std::string md = (fs::path(spec.dir) / "table.md").string(), csv = (fs::path(spec.dir) / "table.csv").string();
@@ -168,14 +178,15 @@ int run(const std::vector<std::string>& argv) {
   nlohmann::json j{{"sweep", spec.name}, {"dir", spec.dir}, {"table_md", md}, {"table_csv", csv}, {"failed", bad}, {"runs", runs}};
   std::printf("%s\n", j.dump().c_str());
   if (bad) {
-    std::fprintf(stderr, "error: rynn sweep: %d of %zu runs did not finish (see %s)\n", bad, rows.size(), md.c_str());
+    std::fprintf(stderr, "error: rynn sweep: %d of %zu runs did not finish (see %s)\n", bad,
+                 only.empty() ? rows.size() : only.size(), md.c_str());
     return 1;
   }
   return 0;
 }
 
 RYNN_COMMAND("sweep", "train, evaluate and tabulate an ablation grid of run configs",
-             "usage: rynn sweep SWEEP.yaml [--dry-run] [--no-eval] [--table-only] [--quiet] [key.sub=value ...]\n"
+             "usage: rynn sweep SWEEP.yaml [--only RUN,...] [--dry-run] [--no-eval] [--table-only] [--quiet] [key.sub=value ...]\n"
              "A sweep file names a base run config, a name and either a grid (cartesian product) or a list of runs:\n"
              "  base: ../small/spatial_continuous.yaml   # relative to the sweep file\n"
              "  name: wm_data                            # the sweep directory <out_dir>/<name>/\n"
@@ -195,6 +206,8 @@ RYNN_COMMAND("sweep", "train, evaluate and tabulate an ablation grid of run conf
              "--dry-run lists the runs and their state (new, partial, trained, evaluated, stale) as JSON, doing nothing.\n"
              "The tables are rewritten after every run; --table-only writes them from what is on disk (a stopped or\n"
              "running sweep) without training or evaluating anything.\n"
+             "--only RUN,... runs (and lists, with --dry-run) only those runs: a runs: entry's name or the whole run\n"
+             "name; the table still has every run, and the exit status counts only these.\n"
              "--no-eval trains only. Runs go one after another; under `mpirun -np R rynn sweep ...` they are spread\n"
              "over the ranks (rank 0 first trains one run per distinct data set not yet on disk, so first-use data is\n"
              "made once, then rank r takes every R-th remaining run; every run is a single-process child); rank 0\n"

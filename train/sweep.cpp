@@ -424,13 +424,18 @@ bool first_use_made(const RunConfig& cfg) {
   return dataset_present(cfg.data.path) && image_tokenizer_present(cfg);
 }
 
-SweepSchedule schedule_sweep(const SweepSpec& spec, int world, const std::function<bool(const RunConfig&)>& made) {
+SweepSchedule schedule_sweep(const SweepSpec& spec, int world, const std::function<bool(const RunConfig&)>& made,
+                             const std::vector<size_t>& which) {
   RYNN_CHECK(world >= 1) << "schedule_sweep: world " << world;
+  std::vector<size_t> todo = which;
+  if (todo.empty())
+    for (size_t i = 0; i < spec.runs.size(); ++i) todo.push_back(i);
   SweepSchedule s;
   s.per_rank.resize(world);
   std::vector<size_t> rest;
   std::set<std::string> seen;
-  for (size_t i = 0; i < spec.runs.size(); ++i) {
+  for (size_t i : todo) {
+    RYNN_CHECK(i < spec.runs.size()) << "schedule_sweep: run " << i << " of " << spec.runs.size();
     const RunConfig& c = spec.runs[i].cfg;
     if (world > 1 && seen.insert(c.data.path + "\n" + vq_dir(c)).second && !made(c))
       s.first.push_back(i);
@@ -439,6 +444,26 @@ SweepSchedule schedule_sweep(const SweepSpec& spec, int world, const std::functi
   }
   for (size_t k = 0; k < rest.size(); ++k) s.per_rank[k % world].push_back(rest[k]);
   return s;
+}
+
+std::vector<size_t> select_runs(const SweepSpec& spec, const std::string& names) {
+  std::string known;
+  for (auto& r : spec.runs) known += (known.empty() ? "" : ", ") + r.name;
+  std::set<size_t> picked;
+  size_t start = 0;
+  while (start <= names.size()) {
+    size_t end = names.find(',', start);
+    if (end == std::string::npos) end = names.size();
+    std::string n = names.substr(start, end - start);
+    start = end + 1;
+    if (n.empty()) continue;
+    size_t i = 0;
+    while (i < spec.runs.size() && spec.runs[i].name != n && spec.runs[i].name != spec.name + "-" + n) ++i;
+    if (i == spec.runs.size()) throw_error(spec.file, ": --only: no run named ", n, " (runs: ", known, ")");
+    if (!picked.insert(i).second) throw_error(spec.file, ": --only: ", n, " is named twice");
+  }
+  if (picked.empty()) throw_error(spec.file, ": --only: no run named (runs: ", known, ")");
+  return {picked.begin(), picked.end()};
 }
 
 const std::vector<std::string>& metric_columns() {

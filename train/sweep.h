@@ -109,8 +109,14 @@ struct SweepSchedule {
 };
 // True when the run's data set (data.path) and image tokenizer (vq_dir) both exist on disk.
 bool first_use_made(const RunConfig& cfg);
+// `which`: the runs to schedule (indices into spec.runs, in order); empty: all of them.
 SweepSchedule schedule_sweep(const SweepSpec& spec, int world,
-                             const std::function<bool(const RunConfig&)>& made = first_use_made);
+                             const std::function<bool(const RunConfig&)>& made = first_use_made,
+                             const std::vector<size_t>& which = {});
+// `rynn sweep --only a,b`: the runs named (a runs: entry's name, "discrete_k5", or the whole run name,
+// "chunk_t0-discrete_k5"), as indices in file order. An unknown or repeated name, or none, is one rynn::Error
+// naming the sweep file and listing its runs.
+std::vector<size_t> select_runs(const SweepSpec& spec, const std::string& names);
 
 // The table: one row per run, columns run, the override keys, status, then metric_columns().
 const std::vector<std::string>& metric_columns();

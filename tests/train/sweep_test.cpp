@@ -113,6 +113,28 @@ TEST(Sweep, RunsListNamedEntriesNestedOverridesAndColumns) {
   EXPECT_EQ(collect_row(s, s.runs[1]).values, (std::vector<std::string>{"0.5", "false", "continuous"}));
 }
 
+TEST(Sweep, OnlyPicksRunsByEitherNameInFileOrder) {
+  std::string f = sweep_file("only", "name: o\nruns:\n  - {name: a}\n  - {name: b, overrides: {sequence.chunk: 3}}\n"
+                                     "  - {name: c, overrides: {sequence.chunk: 4}}\n");
+  SweepSpec s = load_sweep(f);
+  EXPECT_EQ(select_runs(s, "c,a"), (std::vector<size_t>{0, 2}));  // file order, not the order given
+  EXPECT_EQ(select_runs(s, "o-b"), (std::vector<size_t>{1}));      // the whole run name
+  EXPECT_EQ(select_runs(s, "b,"), (std::vector<size_t>{1}));
+  std::string e = error_of([&] { select_runs(s, "a,d"); });
+  EXPECT_NE(e.find(f), std::string::npos) << e;
+  EXPECT_NE(e.find("no run named d (runs: o-a, o-b, o-c)"), std::string::npos) << e;
+  EXPECT_NE(error_of([&] { select_runs(s, "a,o-a"); }).find("a is named twice"), std::string::npos);
+  EXPECT_NE(error_of([&] { select_runs(s, ","); }).find("--only: no run named"), std::string::npos);
+  // Only the chosen runs are scheduled; the first missing data set is made by the first chosen run.
+  auto one = schedule_sweep(s, 1, first_use_made, {1, 2});
+  EXPECT_TRUE(one.first.empty());
+  EXPECT_EQ(one.per_rank[0], (std::vector<size_t>{1, 2}));
+  auto two = schedule_sweep(s, 2, [](const RunConfig&) { return false; }, {1, 2});
+  EXPECT_EQ(two.first, (std::vector<size_t>{1}));
+  EXPECT_EQ(two.per_rank[0], (std::vector<size_t>{2}));
+  EXPECT_TRUE(two.per_rank[1].empty());
+}
+
 TEST(Sweep, BadSweepFilesGiveOneClearError) {
   auto err = [&](const std::string& name, const std::string& body, std::vector<std::string> cli = {}) {
     std::string f = sweep_file(name, body);
@@ -368,6 +390,21 @@ TEST(SweepCli, FailedRunDoesNotStopTheOthers) {
   EXPECT_EQ(csv[1][3].rfind("failed: train: error: ", 0), 0u) << csv[1][3];
   EXPECT_EQ(csv[2][3], "trained");
   EXPECT_FALSE(csv[2][csv[0].size() - 4].empty());  // final_loss of the run that trained
+
+  // --only: the exit status counts the chosen runs; the table keeps every run.
+  const std::string common = " sweep " + f.string() + " out_dir=" + (work() / "runs").string() +
+                             " train.steps=2 train.ckpt_every=2 train.threads=1 --no-eval";
+  rc = std::system((bin() + common + " --only fine > " + out + " 2> " + err).c_str());
+  EXPECT_EQ(rc, 0) << slurp(err);
+  EXPECT_NE(slurp(err).find("sweep fail: 1 runs into"), std::string::npos) << slurp(err);
+  EXPECT_EQ(slurp(err).find("fail-broken"), std::string::npos) << "broken was not chosen: " << slurp(err);
+  EXPECT_EQ(read_csv(work() / "runs" / "fail" / "table.csv").size(), 3u);
+  rc = std::system((bin() + common + " --only broken > " + out + " 2> " + err).c_str());
+  EXPECT_NE(rc, 0);
+  EXPECT_NE(slurp(err).find("1 of 1 runs did not finish"), std::string::npos) << slurp(err);
+  rc = std::system((bin() + common + " --only nope > " + out + " 2> " + err).c_str());
+  EXPECT_NE(rc, 0);
+  EXPECT_NE(slurp(err).find("--only: no run named nope (runs: fail-broken, fail-fine)"), std::string::npos) << slurp(err);
 }
 
 // A sweep outlives a rebuild of its executable: the children are started from the running image
