@@ -11,6 +11,7 @@
 #include "core/check.h"
 #include "core/ops/shape_ops.h"
 #include "core/safetensors.h"
+#include "core/threading.h"
 #include "nn/attention_mask.h"
 #include "nn/decoder.h"
 
@@ -73,6 +74,7 @@ std::vector<std::vector<int64_t>> read_ids(const std::string& path, int64_t voca
 
 int run(const std::vector<std::string>& argv) {
   rynn::app::Args args("model score", argv, {"--hf-config", "--weights", "--tokens", "--threads"});
+  rynn::set_num_threads((int)args.get_int("--threads", 0));
   bool tied = false;
   const std::string cfg_path = args.require("--hf-config"), wpath = args.require("--weights");
   rynn::nn::DecoderConfig cfg = read_hf_config(cfg_path, &tied);
@@ -112,6 +114,7 @@ int run(const std::vector<std::string>& argv) {
   nlohmann::json j;
   j["nll"] = total / count;
   j["tokens"] = count;
+  j["threads"] = rynn::num_threads();
   std::printf("%s\n", j.dump().c_str());
   return 0;
 }
@@ -119,9 +122,10 @@ int run(const std::vector<std::string>& argv) {
 }  // namespace
 
 RYNN_COMMAND("model score", "mean next-token NLL of an HF Chameleon checkpoint over id sequences",
-             "usage: rynn model score --hf-config config.json --weights model.safetensors[.index.json] --tokens IDS.txt\n\n"
+             "usage: rynn model score --hf-config config.json --weights model.safetensors[.index.json] --tokens IDS.txt [--threads N]\n\n"
              "config.json: a Hugging Face ChameleonConfig (hidden_size, num_hidden_layers, num_attention_heads,\n"
              "intermediate_size, vocab_size, rms_norm_eps, rope_theta). Weights in safetensors (F32/F16/BF16; an\n"
              "index.json loads every shard); model.vqmodel.* tensors are ignored. IDS.txt: one whitespace-separated\n"
-             "id sequence per line, each scored causally from its first token. Prints {\"nll\", \"tokens\"}.",
+             "id sequence per line, each scored causally from its first token. --threads N: 0 (the default) uses every\n"
+             "core. Prints {\"nll\", \"tokens\", \"threads\"}.",
              run);

@@ -42,6 +42,13 @@ TEST(Cli, ModelScoreReproducesTorchNll) {
   auto want = nlohmann::json::parse(f);
   EXPECT_NEAR(got["nll"].get<double>(), want["nll"].get<double>(), 1e-4);
   EXPECT_EQ(got["tokens"], want["tokens"]);
+  // --threads is honoured (and the score does not depend on it).
+  out = run_rynn("model score --hf-config " + d + "config.json --weights " + d + "model.safetensors.index.json --tokens " +
+                     d + "ids.txt --threads 1", &rc);
+  ASSERT_EQ(rc, 0) << out;
+  auto one = nlohmann::json::parse(out);
+  EXPECT_EQ(one["threads"], 1);
+  EXPECT_NEAR(one["nll"].get<double>(), want["nll"].get<double>(), 1e-4);
 }
 
 TEST(Cli, ModelScoreNamesTheMissingTensor) {
