@@ -60,7 +60,7 @@ ActionWorldModelLosses ActionWorldModel::forward(const ActionWorldModelBatch& b,
   RYNN_CHECK(b.labels.shape() == b.ids.shape() && b.loss_kind.shape() == b.ids.shape())
       << "action-world model: ids " << to_string(b.ids.shape()) << ", labels " << to_string(b.labels.shape())
       << ", loss_kind " << to_string(b.loss_kind.shape());
-  DecoderOutput o = decoder.forward(b.ids, b.mask, b.positions);
+  DecoderOutput o = decoder.forward(b.ids, b.mask, b.positions, true, &drop_rng);
   Tensor flat = reshape(o.logits, {B * T, V});
   Tensor labels = b.labels.contiguous(), kind = b.loss_kind.contiguous();
 

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "core/check.h"
+#include "core/ops/dropout.h"
 #include "core/ops/elementwise.h"
 #include "core/ops/shape_ops.h"
 #include "nn/attention_mask.h"
@@ -18,7 +19,8 @@ int64_t DecoderConfig::num_parameters() const {
 }
 
 DecoderLayer::DecoderLayer(const DecoderConfig& c, Rng& rng)
-    : input_layernorm(c.d_model, c.rms_eps),
+    : dropout(c.dropout),
+      input_layernorm(c.d_model, c.rms_eps),
       self_attn(c, rng),
       post_attention_layernorm(c.d_model, c.rms_eps),
       mlp(c.d_model, c.ffn, rng, c.init_std) {
@@ -28,10 +30,12 @@ DecoderLayer::DecoderLayer(const DecoderConfig& c, Rng& rng)
   register_module("post_attention_layernorm", post_attention_layernorm);
 }
 
-Tensor DecoderLayer::forward(const Tensor& x, const Tensor& positions, const Tensor& mask,
-                             KVCache::Layer* cache) const {
-  Tensor h = add(x, self_attn.forward(input_layernorm.forward(x), positions, mask, cache));
-  return add(h, mlp.forward(post_attention_layernorm.forward(h)));
+Tensor DecoderLayer::forward(const Tensor& x, const Tensor& positions, const Tensor& mask, KVCache::Layer* cache,
+                             Rng* drop_rng) const {
+  const bool drop = drop_rng && training() && dropout > 0.0f;
+  auto branch = [&](const Tensor& y) { return drop ? rynn::dropout(y, dropout, true, *drop_rng) : y; };
+  Tensor h = add(x, branch(self_attn.forward(input_layernorm.forward(x), positions, mask, cache)));
+  return add(h, branch(mlp.forward(post_attention_layernorm.forward(h))));
 }
 
 DecoderBody::DecoderBody(const DecoderConfig& c, Rng& rng) : embed_tokens(c.vocab, c.d_model, rng, c.init_std), norm(c.d_model, c.rms_eps) {
@@ -46,22 +50,24 @@ DecoderBody::DecoderBody(const DecoderConfig& c, Rng& rng) : embed_tokens(c.voca
 Decoder::Decoder(const DecoderConfig& c, Rng& rng)
     : cfg_(c), model(c, rng), lm_head(c.d_model, c.vocab, false, rng, c.init_std) {
   RYNN_CHECK(c.heads > 0 && c.hd() % 2 == 0) << "decoder: head_dim must be even for RoPE, got " << c.hd();
+  RYNN_CHECK(c.dropout >= 0.0f && c.dropout <= 1.0f) << "decoder: dropout " << c.dropout << " must be in [0, 1]";
   register_module("model", model);
   register_module("lm_head", lm_head);
 }
 
 DecoderOutput Decoder::run(const Tensor& ids, const Tensor& mask, const Tensor& positions, KVCache* cache,
-                           bool want_logits) const {
+                           bool want_logits, Rng* drop_rng) const {
   Tensor x = model.embed_tokens.forward(ids);  // (B, T, d)
   for (size_t i = 0; i < model.layers.size(); ++i)
-    x = model.layers[i]->forward(x, positions, mask, cache ? &cache->layers[i] : nullptr);
+    x = model.layers[i]->forward(x, positions, mask, cache ? &cache->layers[i] : nullptr, drop_rng);
   DecoderOutput out;
   out.hidden = model.norm.forward(x);
   if (want_logits) out.logits = lm_head.forward(out.hidden);
   return out;
 }
 
-DecoderOutput Decoder::forward(const Tensor& ids, const Tensor& mask, const Tensor& positions, bool logits) const {
+DecoderOutput Decoder::forward(const Tensor& ids, const Tensor& mask, const Tensor& positions, bool logits,
+                               Rng* drop_rng) const {
   RYNN_CHECK(ids.dim() == 2 && ids.dtype() == DType::I64) << "decoder: ids must be I64 (B, T), got "
                                                           << to_string(ids.shape());
   int64_t B = ids.size(0), T = ids.size(1);
@@ -69,7 +75,7 @@ DecoderOutput Decoder::forward(const Tensor& ids, const Tensor& mask, const Tens
       << "decoder: mask must be u8 (B, T, T) = " << to_string({B, T, T}) << ", got " << to_string(mask.shape());
   Tensor pos = positions.defined() ? positions : default_positions(B, T);
   if (pos.dim() == 1) pos = contiguous(expand(reshape(pos, {1, T}), {B, T}));
-  return run(ids, mask, pos, nullptr, logits);
+  return run(ids, mask, pos, nullptr, logits, drop_rng);
 }
 
 DecoderOutput Decoder::forward_cached(const Tensor& ids, const Tensor& positions, const Tensor& blocks,
@@ -81,7 +87,7 @@ DecoderOutput Decoder::forward_cached(const Tensor& ids, const Tensor& positions
   Tensor kpos = cache.length() ? concat({cache.positions, positions}, 1) : positions.contiguous();
   Tensor kblk = cache.length() ? concat({cache.blocks, blocks}, 1) : blocks.contiguous();
   Tensor mask = rule_mask(positions, blocks, kpos, kblk);
-  DecoderOutput out = run(ids, mask, positions.contiguous(), &cache, true);
+  DecoderOutput out = run(ids, mask, positions.contiguous(), &cache, true, nullptr);
   cache.positions = kpos;
   cache.blocks = kblk;
   return out;

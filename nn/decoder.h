@@ -9,6 +9,8 @@
 //   model.layers.{i}.mlp.{gate,up,down}_proj.weight        (ffn, d) / (d, ffn)
 //   model.norm.weight (d), lm_head.weight (V, d)
 // Block: x += o_proj(attn(input_layernorm(x))); x += mlp(post_attention_layernorm(x)).
+// With cfg.dropout > 0, in training mode and given a dropout Rng, both residual branches go through dropout
+// before the add (x += dropout(...)); otherwise the block is exactly the one above.
 #include <memory>
 #include <vector>
 
@@ -25,7 +27,9 @@ namespace rynn::nn {
 class DecoderLayer : public Module {
  public:
   DecoderLayer(const DecoderConfig& cfg, Rng& rng);
-  Tensor forward(const Tensor& x, const Tensor& positions, const Tensor& mask, KVCache::Layer* cache) const;
+  Tensor forward(const Tensor& x, const Tensor& positions, const Tensor& mask, KVCache::Layer* cache,
+                 Rng* drop_rng = nullptr) const;
+  float dropout = 0.0f;
   RMSNorm input_layernorm;
   SelfAttention self_attn;
   RMSNorm post_attention_layernorm;
@@ -50,9 +54,10 @@ class Decoder : public Module {
  public:
   Decoder(const DecoderConfig& cfg, Rng& rng);
   // ids I64 (B, T); mask u8 (B, T, T) (1 = may attend); positions I64 (B, T) or (T), undefined = 0..T-1.
-  // logits = false skips the LM head (hidden only).
+  // logits = false skips the LM head (hidden only). drop_rng: draws the residual dropout masks (cfg.dropout > 0,
+  // training mode); null: no dropout.
   DecoderOutput forward(const Tensor& ids, const Tensor& mask, const Tensor& positions = Tensor(),
-                        bool logits = true) const;
+                        bool logits = true, Rng* drop_rng = nullptr) const;
   // One decoding step over new tokens ids (B, S) at positions (B, S) with block ids (B, S) (-1 = not an action
   // token): the mask is built by the rule of nn/attention_mask.h against the cached tokens and the new ones,
   // then the new keys/values are appended to `cache`. Returns the logits/hidden of the S new tokens.
@@ -62,7 +67,7 @@ class Decoder : public Module {
 
  private:
   DecoderOutput run(const Tensor& ids, const Tensor& mask, const Tensor& positions, KVCache* cache,
-                    bool logits) const;
+                    bool logits, Rng* drop_rng) const;
   DecoderConfig cfg_;
 
  public:

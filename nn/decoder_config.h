@@ -16,6 +16,8 @@ struct DecoderConfig {
   bool qk_norm = true;      // Chameleon's per-head LayerNorm on q and k
   float rope_theta = 10000.0f;
   float init_std = 0.02f;   // initializer_range
+  float dropout = 0.0f;     // residual dropout on the attention and MLP outputs, training mode with a dropout Rng only
+                            // (rynn's; HF Chameleon has none there)
   int64_t hd() const { return head_dim > 0 ? head_dim : d_model / heads; }
   // Parameter count without allocating (embedding + layers + norm + lm_head).
   int64_t num_parameters() const;

@@ -75,7 +75,7 @@ void ModelConfig::visit(ConfigVisitor& v) {
   v.choice("embed_init", embed_init, {"random", "structured"},
            "initial token embeddings: random, or structured (image codes from the VQ codebook, state/action bins "
            "from smooth features of the bin value; train/embed_init.h)");
-  v.field("dropout", dropout, "decoder dropout", unit_interval());
+  v.field("dropout", dropout, "decoder residual dropout (attention and MLP outputs, training only)", unit_interval());
   v.field("head_state", head_state,
           "the Action Transformer also gets the normalised robot state as one context token (not in the paper; "
           "needs sequence.state)");
@@ -119,7 +119,7 @@ void EvalConfig::visit(ConfigVisitor& v) {
   v.field("wm_episodes", wm_episodes, "held-out episodes for world-model metrics", at_least(0));
   v.field("wm_steps", wm_steps, "frames rolled out per world-model episode", at_least(1));
   v.field("videos", videos, "rollout videos written", at_least(0));
-  v.field("seed", seed, "evaluation seed");
+  v.field("seed", seed, "must be 0: the evaluation draws no random numbers (fixed initial states, greedy decoding)");
 }
 
 void RunConfig::visit(ConfigVisitor& v) {
@@ -134,6 +134,10 @@ void RunConfig::visit(ConfigVisitor& v) {
 }
 
 void RunConfig::validate(const std::string& where) const {
+  if (eval.seed != 0)
+    throw_error(where, ": eval.seed: ", eval.seed, " has no effect, so only 0 is accepted: the evaluation draws no random "
+                "numbers (trial i starts from the task's fixed initial state i, decoding is greedy); to evaluate on "
+                "other states use more eval.trials (up to 50)");
   if (data.image_size % vq.grid != 0)
     throw_error(where, ": vq.grid ", vq.grid, " must divide data.image_size ", data.image_size);
   int64_t down = data.image_size / vq.grid, levels = 1;

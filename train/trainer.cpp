@@ -35,6 +35,7 @@ nn::ActionWorldModelConfig model_config(const RunConfig& cfg, const tok::Vocab& 
   m.decoder.layers = cfg.model.layers;
   m.decoder.heads = cfg.model.heads;
   m.decoder.ffn = cfg.model.ffn;
+  m.decoder.dropout = (float)cfg.model.dropout;
   m.head.d_model = cfg.model.d_model;
   m.head.d_head = cfg.model.head_d;
   m.head.layers = cfg.model.head_layers;

@@ -7,6 +7,7 @@
 #include "core/check.h"
 #include "train/config_io.h"
 #include "train/run_config.h"
+#include "train/trainer.h"
 
 using namespace rynn;
 using namespace rynn::train;
@@ -142,5 +143,41 @@ TEST(RunConfigDefaults, ANameAloneIsValidAndAllEpisodesHeldOutIsRejected) {
     EXPECT_NE(std::string(e.what()).find("data.val_fraction: 1 is out of range [0, 1)"), std::string::npos) << e.what();
   }
   EXPECT_NO_THROW(rynn::train::load_run_config((d / "only_name.yaml").string(), {"data.val_fraction=0.99"}));
+  fs::remove_all(d);
+}
+
+// Both dropouts of the run config reach the model: model.dropout the decoder's residual branches (it was read but
+// had no effect before), model.head_dropout the Action Transformer.
+TEST(RunConfigDefaults, ModelDropoutsReachTheModel) {
+  namespace fs = std::filesystem;
+  fs::path d = fs::temp_directory_path() / ("rynn_cfg_dropout_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  std::ofstream(d / "r.yaml") << "name: r\nmodel:\n  dropout: 0.2\n  head_dropout: 0.3\n";
+  rynn::train::RunConfig c = rynn::train::load_run_config((d / "r.yaml").string());
+  tok::VocabConfig vc;
+  vc.text_size = 40;
+  vc.codebook_size = 16;
+  auto m = model_config(c, tok::Vocab(vc), 7, 8);
+  EXPECT_FLOAT_EQ(m.decoder.dropout, 0.2f);
+  EXPECT_FLOAT_EQ(m.head.dropout, 0.3f);
+  EXPECT_FLOAT_EQ(model_config(rynn::train::load_run_config((d / "r.yaml").string(), {"model.dropout=0"}), tok::Vocab(vc), 7, 8)
+                      .decoder.dropout,
+                  0.0f);
+  fs::remove_all(d);
+}
+
+// eval.seed would seed nothing (the evaluation is deterministic), so a value other than 0 is refused, not ignored.
+TEST(RunConfigDefaults, EvalSeedOtherThanZeroIsAnError) {
+  namespace fs = std::filesystem;
+  fs::path d = fs::temp_directory_path() / ("rynn_cfg_eval_seed_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  std::ofstream(d / "r.yaml") << "name: r\neval:\n  seed: 0\n";
+  EXPECT_NO_THROW(rynn::train::load_run_config((d / "r.yaml").string()));
+  try {
+    rynn::train::load_run_config((d / "r.yaml").string(), {"eval.seed=3"});
+    FAIL() << "eval.seed=3 accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("eval.seed: 3 has no effect"), std::string::npos) << e.what();
+  }
   fs::remove_all(d);
 }
