@@ -126,58 +126,56 @@ TEST(ConfigIO, WrittenConfigReadsBackToTheSameValues) {
   EXPECT_NE(doc.find("train.lr (number"), std::string::npos);
 }
 
+namespace {
+// Writes `yaml` to <tmp>/rynn_cfg_<pid>/<tag>.yaml; returns the path.
+std::string config_file(const std::string& tag, const std::string& yaml) {
+  namespace fs = std::filesystem;
+  fs::path d = fs::temp_directory_path() / ("rynn_cfg_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  std::ofstream(d / (tag + ".yaml")) << yaml;
+  return (d / (tag + ".yaml")).string();
+}
+// The error of loading `path` with `overrides`, or "(no error)".
+std::string load_error(const std::string& path, const std::vector<std::string>& overrides) {
+  try {
+    rynn::train::load_run_config(path, overrides);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+}  // namespace
+
 // The run config's struct defaults are a valid config on their own (a config with only a name runs), and the
 // ranges reject values that would only fail later (all episodes held out).
 TEST(RunConfigDefaults, ANameAloneIsValidAndAllEpisodesHeldOutIsRejected) {
-  namespace fs = std::filesystem;
-  fs::path d = fs::temp_directory_path() / ("rynn_cfg_defaults_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  std::ofstream(d / "only_name.yaml") << "name: only_name\n";
-  rynn::train::RunConfig c = rynn::train::load_run_config((d / "only_name.yaml").string());
+  const std::string f = config_file("only_name", "name: only_name\n");
+  rynn::train::RunConfig c = rynn::train::load_run_config(f);
   EXPECT_EQ(c.name, "only_name");
   EXPECT_EQ(c.vq.channel_mult.size(), 4u);  // 64 px -> 8 codes: three downsamplings
-  try {
-    rynn::train::load_run_config((d / "only_name.yaml").string(), {"data.val_fraction=1"});
-    FAIL() << "data.val_fraction=1 accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("data.val_fraction: 1 is out of range [0, 1)"), std::string::npos) << e.what();
-  }
-  EXPECT_NO_THROW(rynn::train::load_run_config((d / "only_name.yaml").string(), {"data.val_fraction=0.99"}));
-  fs::remove_all(d);
+  EXPECT_NE(load_error(f, {"data.val_fraction=1"}).find("data.val_fraction: 1 is out of range [0, 1)"), std::string::npos)
+      << load_error(f, {"data.val_fraction=1"});
+  EXPECT_NO_THROW(rynn::train::load_run_config(f, {"data.val_fraction=0.99"}));
 }
 
 // Both dropouts of the run config reach the model: model.dropout the decoder's residual branches (it was read but
 // had no effect before), model.head_dropout the Action Transformer.
 TEST(RunConfigDefaults, ModelDropoutsReachTheModel) {
-  namespace fs = std::filesystem;
-  fs::path d = fs::temp_directory_path() / ("rynn_cfg_dropout_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  std::ofstream(d / "r.yaml") << "name: r\nmodel:\n  dropout: 0.2\n  head_dropout: 0.3\n";
-  rynn::train::RunConfig c = rynn::train::load_run_config((d / "r.yaml").string());
+  const std::string f = config_file("dropout", "name: r\nmodel:\n  dropout: 0.2\n  head_dropout: 0.3\n");
   tok::VocabConfig vc;
   vc.text_size = 40;
   vc.codebook_size = 16;
-  auto m = model_config(c, tok::Vocab(vc), 7, 8);
+  auto m = model_config(rynn::train::load_run_config(f), tok::Vocab(vc), 7, 8);
   EXPECT_FLOAT_EQ(m.decoder.dropout, 0.2f);
   EXPECT_FLOAT_EQ(m.head.dropout, 0.3f);
-  EXPECT_FLOAT_EQ(model_config(rynn::train::load_run_config((d / "r.yaml").string(), {"model.dropout=0"}), tok::Vocab(vc), 7, 8)
-                      .decoder.dropout,
+  EXPECT_FLOAT_EQ(model_config(rynn::train::load_run_config(f, {"model.dropout=0"}), tok::Vocab(vc), 7, 8).decoder.dropout,
                   0.0f);
-  fs::remove_all(d);
 }
 
 // eval.seed would seed nothing (the evaluation is deterministic), so a value other than 0 is refused, not ignored.
 TEST(RunConfigDefaults, EvalSeedOtherThanZeroIsAnError) {
-  namespace fs = std::filesystem;
-  fs::path d = fs::temp_directory_path() / ("rynn_cfg_eval_seed_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  std::ofstream(d / "r.yaml") << "name: r\neval:\n  seed: 0\n";
-  EXPECT_NO_THROW(rynn::train::load_run_config((d / "r.yaml").string()));
-  try {
-    rynn::train::load_run_config((d / "r.yaml").string(), {"eval.seed=3"});
-    FAIL() << "eval.seed=3 accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("eval.seed: 3 has no effect"), std::string::npos) << e.what();
-  }
-  fs::remove_all(d);
+  const std::string f = config_file("eval_seed", "name: r\neval:\n  seed: 0\n");
+  EXPECT_EQ(load_error(f, {}), "(no error)");
+  EXPECT_NE(load_error(f, {"eval.seed=3"}).find("eval.seed: 3 has no effect"), std::string::npos)
+      << load_error(f, {"eval.seed=3"});
 }
