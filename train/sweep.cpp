@@ -450,12 +450,8 @@ std::vector<size_t> select_runs(const SweepSpec& spec, const std::string& names)
   std::string known;
   for (auto& r : spec.runs) known += (known.empty() ? "" : ", ") + r.name;
   std::set<size_t> picked;
-  size_t start = 0;
-  while (start <= names.size()) {
-    size_t end = names.find(',', start);
-    if (end == std::string::npos) end = names.size();
-    std::string n = names.substr(start, end - start);
-    start = end + 1;
+  std::stringstream ss(names);
+  for (std::string n; std::getline(ss, n, ',');) {
     if (n.empty()) continue;
     size_t i = 0;
     while (i < spec.runs.size() && spec.runs[i].name != n && spec.runs[i].name != spec.name + "-" + n) ++i;
