@@ -153,9 +153,12 @@ int run(const std::vector<std::string>& argv) {
                  dist.world() > 1 ? (" over " + std::to_string(dist.world()) + " ranks").c_str() : "");
   std::vector<train::RunOutcome> done;
   if (!table_only) {
-    auto plan = train::schedule_sweep(spec, dist.world(), train::first_use_made, only);
-    if (dist.is_root()) done = train::run_sweep(spec, plan.first, hooks, opt);
-    dist.barrier();
+    auto plan = train::schedule_sweep(spec, dist.world(), train::first_use_missing, only);
+    dist.barrier();  // every rank has read the disk before any starts to write it: the same waves everywhere
+    for (auto& wave : plan.waves) {
+      for (auto& o : train::run_sweep(spec, wave[dist.rank()], hooks, opt)) done.push_back(o);
+      dist.barrier();
+    }
     for (auto& o : train::run_sweep(spec, plan.per_rank[dist.rank()], hooks, opt)) done.push_back(o);
     dist.barrier();
   }
@@ -209,8 +212,8 @@ RYNN_COMMAND("sweep", "train, evaluate and tabulate an ablation grid of run conf
              "--only RUN,... runs (and lists, with --dry-run) only those runs: a runs: entry's name or the whole run\n"
              "name; the table still has every run, and the exit status counts only these.\n"
              "--no-eval trains only. Runs go one after another; under `mpirun -np R rynn sweep ...` they are spread\n"
-             "over the ranks (rank 0 first trains one run per distinct data set not yet on disk, so first-use data is\n"
-             "made once, then rank r takes every R-th remaining run; every run is a single-process child); rank 0\n"
+             "over the ranks (runs that make a data set or tokenizer on first use go in waves in which no two ranks make\n"
+             "the same one, then rank r takes every R-th remaining run; every run is a single-process child); rank 0\n"
              "writes the table. The run directories must be on a file system all ranks see. On one 2-core machine,\n"
              "`mpirun -np 2 rynn sweep ... train.threads=1` trains ~1.5x the steps per second of one run at a time.",
              run);

@@ -162,3 +162,35 @@ TEST(TrainMpi, TwoRanksEqualOneProcessWithTheSameGlobalBatch) {
   EXPECT_EQ(slurp(two / "config.yaml"), saved);
   if (!::testing::Test::HasFailure()) fs::remove_all(work());  // kept for inspection otherwise
 }
+
+// `mpirun -np 2 rynn sweep`: runs on their own data sets make them side by side (one wave, a on rank 0 and b on
+// rank 1), and a run on a data set another run makes (c, on a's) waits for it: c's training finds the demos and
+// the tokenizer on disk. Every rank goes through the same waves, or the barriers would hang (ctest TIMEOUT).
+TEST(TrainMpi, SweepMakesEachDataSetOnceAndRunsDistinctOnesSideBySide) {
+  if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "mpirun not found";
+  std::string mpirun = "mpirun -np 2";
+  if (capture("mpirun --version").find("Open MPI") != std::string::npos)
+    mpirun += " --allow-run-as-root --oversubscribe --mca btl self,vader";
+  const fs::path dir = work() / "sweep";
+  fs::create_directories(dir);
+  const fs::path file = dir / "su.yaml";
+  std::ofstream(file) << "base: " << src() << "/configs/tiny.yaml\nname: su\nout_dir: " << (dir / "runs").string()
+                      << "\noverrides: {train.steps: 2, train.ckpt_every: 2, train.threads: 1, vq.steps: 4, vq.val_every: 4}\n"
+                      << "runs:\n  - {name: a, overrides: {data.path: " << (dir / "da").string() << "}}\n"
+                      << "  - {name: b, overrides: {data.path: " << (dir / "db").string() << "}}\n"
+                      << "  - {name: c, overrides: {data.path: " << (dir / "da").string() << ", train.lr: 0.001}}\n";
+  const fs::path log = dir / "sweep.log";
+  ASSERT_EQ(sh(mpirun + " " + bin() + " sweep " + file.string() + " --no-eval", log), 0) << slurp(log);
+  const std::string out = slurp(log);
+  EXPECT_NE(out.find("[sweep rank 1 1/1] su-b: training"), std::string::npos) << out;
+  EXPECT_NE(out.find("[sweep rank 0 1/1] su-a: training"), std::string::npos) << out;
+  EXPECT_NE(out.find("su-c: training"), std::string::npos) << out;
+  const fs::path runs = dir / "runs" / "su";
+  for (const char* r : {"su-a", "su-b"})
+    EXPECT_NE(slurp(runs / r / "train.log").find("generating"), std::string::npos) << r << " made its data set";
+  EXPECT_EQ(slurp(runs / "su-c" / "train.log").find("generating"), std::string::npos)
+      << "su-c ran before su-a had made the data set:\n" << slurp(runs / "su-c" / "train.log");
+  for (const char* r : {"su-a", "su-b", "su-c"}) EXPECT_TRUE(fs::exists(checkpoint(runs / r, 2))) << r;
+  const std::string table = slurp(runs / "table.csv");
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 4) << table;  // header + 3 rows
+}

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -15,6 +16,7 @@
 
 #include "core/check.h"
 #include "train/sweep.h"
+#include "train/trainer.h"
 
 namespace fs = std::filesystem;
 using namespace rynn::train;
@@ -32,6 +34,9 @@ static std::string slurp(const fs::path& p) {
   ss << in.rdbuf();
   return ss.str();
 }
+// What a run would make on first use, as first_use_missing names it, when nothing is on disk yet.
+static std::vector<std::string> nothing_made(const RunConfig& c) { return {"data " + c.data.path, "vq " + vq_dir(c)}; }
+
 // Writes a sweep file based on configs/tiny.yaml; `body` follows the base line.
 static std::string sweep_file(const std::string& name, const std::string& body) {
   fs::path p = work() / (name + ".yaml");
@@ -126,11 +131,13 @@ TEST(Sweep, OnlyPicksRunsByEitherNameInFileOrder) {
   EXPECT_NE(error_of([&] { select_runs(s, "a,o-a"); }).find("a is named twice"), std::string::npos);
   EXPECT_NE(error_of([&] { select_runs(s, ","); }).find("--only: no run named"), std::string::npos);
   // Only the chosen runs are scheduled; the first missing data set is made by the first chosen run.
-  auto one = schedule_sweep(s, 1, first_use_made, {1, 2});
-  EXPECT_TRUE(one.first.empty());
+  auto one = schedule_sweep(s, 1, first_use_missing, {1, 2});
+  EXPECT_TRUE(one.waves.empty());
   EXPECT_EQ(one.per_rank[0], (std::vector<size_t>{1, 2}));
-  auto two = schedule_sweep(s, 2, [](const RunConfig&) { return false; }, {1, 2});
-  EXPECT_EQ(two.first, (std::vector<size_t>{1}));
+  auto two = schedule_sweep(s, 2, nothing_made, {1, 2});
+  ASSERT_EQ(two.waves.size(), 1u);
+  EXPECT_EQ(two.waves[0][0], (std::vector<size_t>{1}));
+  EXPECT_TRUE(two.waves[0][1].empty());
   EXPECT_EQ(two.per_rank[0], (std::vector<size_t>{2}));
   EXPECT_TRUE(two.per_rank[1].empty());
 }
@@ -172,16 +179,18 @@ TEST(Sweep, ScheduleSpreadsRunsOverRanksAfterOneRunPerMissingDataSet) {
   std::string f = sweep_file("sched", "grid:\n  sequence.chunk: [1, 2, 3, 4, 5]\n");
   SweepSpec s = load_sweep(f);
   auto one = schedule_sweep(s, 1);
-  EXPECT_TRUE(one.first.empty());
+  EXPECT_TRUE(one.waves.empty());
   EXPECT_EQ(one.per_rank[0], (std::vector<size_t>{0, 1, 2, 3, 4}));
-  auto missing = [](const RunConfig&) { return false; };
-  auto two = schedule_sweep(s, 2, missing);
-  EXPECT_EQ(two.first, (std::vector<size_t>{0}));
+  // One missing data set: its first run makes it alone, the other rank waits; then the rest round-robin.
+  auto two = schedule_sweep(s, 2, nothing_made);
+  ASSERT_EQ(two.waves.size(), 1u);
+  EXPECT_EQ(two.waves[0][0], (std::vector<size_t>{0}));
+  EXPECT_TRUE(two.waves[0][1].empty());
   EXPECT_EQ(two.per_rank[0], (std::vector<size_t>{1, 3}));
   EXPECT_EQ(two.per_rank[1], (std::vector<size_t>{2, 4}));
   // Data set and tokenizer already made: nothing to make first, both ranks start at once.
-  auto made = schedule_sweep(s, 2, [](const RunConfig&) { return true; });
-  EXPECT_TRUE(made.first.empty());
+  auto made = schedule_sweep(s, 2, [](const RunConfig&) { return std::vector<std::string>{}; });
+  EXPECT_TRUE(made.waves.empty());
   EXPECT_EQ(made.per_rank[0], (std::vector<size_t>{0, 2, 4}));
   EXPECT_EQ(made.per_rank[1], (std::vector<size_t>{1, 3}));
   // The default asks the disk: a data set (here a LeRobot meta/info.json) and the tokenizer's vq.json.
@@ -189,15 +198,57 @@ TEST(Sweep, ScheduleSpreadsRunsOverRanksAfterOneRunPerMissingDataSet) {
   fs::remove_all(data);
   fs::remove_all(vq);
   for (auto& r : s.runs) r.cfg.data.path = data.string(), r.cfg.vq.dir = vq.string();
-  EXPECT_FALSE(first_use_made(s.runs[0].cfg));
-  EXPECT_EQ(schedule_sweep(s, 2).first, (std::vector<size_t>{0}));
+  EXPECT_EQ(first_use_missing(s.runs[0].cfg), (std::vector<std::string>{"data " + data.string(), "vq " + vq.string()}));
+  EXPECT_EQ(schedule_sweep(s, 2).waves.at(0)[0], (std::vector<size_t>{0}));
   fs::create_directories(data / "meta");
   std::ofstream(data / "meta" / "info.json") << "{}";
-  EXPECT_FALSE(first_use_made(s.runs[0].cfg)) << "no tokenizer yet";
+  EXPECT_EQ(first_use_missing(s.runs[0].cfg), (std::vector<std::string>{"vq " + vq.string()})) << "no tokenizer yet";
   fs::create_directories(vq);
   std::ofstream(vq / "vq.json") << "{}";
-  EXPECT_TRUE(first_use_made(s.runs[0].cfg));
-  EXPECT_TRUE(schedule_sweep(s, 2).first.empty());
+  EXPECT_TRUE(first_use_missing(s.runs[0].cfg).empty());
+  EXPECT_TRUE(schedule_sweep(s, 2).waves.empty());
+}
+
+// configs/sweeps/suites_t0.yaml: one run per suite, each on its own data set, sharing one tokenizer.
+TEST(Sweep, RunsOnTheirOwnDataSetsMakeThemAtOnceAndShareAMissingTokenizerInTurn) {
+  std::string f = sweep_file("suites", "name: su\noverrides: {vq.dir: shared_vq}\nruns:\n  - {name: a, overrides: {data.path: da}}\n"
+                                       "  - {name: b, overrides: {data.path: db}}\n  - {name: c, overrides: {data.path: dc}}\n"
+                                       "  - {name: a2, overrides: {data.path: da, sequence.chunk: 3}}\n");
+  SweepSpec s = load_sweep(f);
+  // Tokenizer trained, no data set made: a, b, c make theirs side by side (a2 waits for a's), then a2.
+  auto only_data = [](const RunConfig& c) { return std::vector<std::string>{"data " + c.data.path}; };
+  auto p = schedule_sweep(s, 2, only_data);
+  ASSERT_EQ(p.waves.size(), 1u);
+  EXPECT_EQ(p.waves[0][0], (std::vector<size_t>{0, 2}));
+  EXPECT_EQ(p.waves[0][1], (std::vector<size_t>{1}));
+  EXPECT_EQ(p.per_rank[0], (std::vector<size_t>{3}));
+  EXPECT_TRUE(p.per_rank[1].empty());
+  // Nothing made: the tokenizer they share is made by a alone, then b and c make their data sets at once, then
+  // a2 (whose data set a made).
+  p = schedule_sweep(s, 2, nothing_made);
+  ASSERT_EQ(p.waves.size(), 2u);
+  EXPECT_EQ(p.waves[0][0], (std::vector<size_t>{0}));
+  EXPECT_TRUE(p.waves[0][1].empty());
+  EXPECT_EQ(p.waves[1][0], (std::vector<size_t>{1}));
+  EXPECT_EQ(p.waves[1][1], (std::vector<size_t>{2}));
+  EXPECT_EQ(p.per_rank[0], (std::vector<size_t>{3}));
+  // On three ranks a2 fills the second wave's idle rank.
+  p = schedule_sweep(s, 3, nothing_made);
+  ASSERT_EQ(p.waves.size(), 2u);
+  EXPECT_EQ(p.waves[1][0], (std::vector<size_t>{1}));
+  EXPECT_EQ(p.waves[1][1], (std::vector<size_t>{2}));
+  EXPECT_EQ(p.waves[1][2], (std::vector<size_t>{3}));
+  EXPECT_TRUE(p.per_rank[0].empty() && p.per_rank[1].empty() && p.per_rank[2].empty());
+  // Every run is scheduled exactly once, at any world size.
+  for (int world : {1, 2, 3, 5}) {
+    auto q = schedule_sweep(s, world, nothing_made);
+    std::vector<size_t> all;
+    for (auto& w : q.waves)
+      for (auto& r : w) all.insert(all.end(), r.begin(), r.end());
+    for (auto& r : q.per_rank) all.insert(all.end(), r.begin(), r.end());
+    std::sort(all.begin(), all.end());
+    EXPECT_EQ(all, (std::vector<size_t>{0, 1, 2, 3})) << "world " << world;
+  }
 }
 
 // Fake steps: "training" writes what a finished run leaves (config.yaml, a complete checkpoint, metrics.jsonl),

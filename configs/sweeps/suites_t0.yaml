@@ -1,0 +1,28 @@
+# Table (1) at the size one session affords: the continuous head trained on task 0 of each suite with the
+# recipe that reached 80% on Spatial task 0 (chunk_t0-continuous_k5: 20 demos, 18/2 split, 2500 steps, K 5,
+# one thread). The whole-suite runs of configs/small/ are short of optimiser steps on 2 cores (0% at 3000
+# steps on Spatial, docs/RESULTS.md), so this measures each suite's first task with the epochs it needs.
+# The Spatial row has the settings of chunk_t0-continuous_k5 (80%, 16/20, 2026-12-17); run it with --only
+# spatial to measure it again under this sweep's name.
+# Two runs at a time, one thread each:
+#   mpirun -np 2 rynn sweep configs/sweeps/suites_t0.yaml        (about 2 x 60 min, 20 trials a row)
+#   rynn sweep configs/sweeps/suites_t0.yaml --only object,goal   (the same rows on one process, in turn)
+base: ../small/spatial_continuous.yaml
+name: suites_t0
+out_dir: runs
+overrides:
+  data.tasks: [0]
+  sequence.chunk: 5
+  train.steps: 2500
+  train.ckpt_every: 500
+  train.threads: 1
+  eval.trials: 20
+runs:
+  - name: object
+    overrides: {data.generate_suite: object, data.path: runs/_data/small_object_t0}
+  - name: goal
+    overrides: {data.generate_suite: goal, data.path: runs/_data/small_goal_t0}
+  - name: spatial
+    overrides: {data.generate_suite: spatial, data.path: runs/_data/small_spatial_t0}
+  - name: long
+    overrides: {data.generate_suite: long, data.path: runs/_data/small_long_t0}
