@@ -59,7 +59,7 @@ class Predictor : public rynn::eval::FramePredictor, public rynn::eval::FrameRef
 int run(const std::vector<std::string>& argv) {
   using namespace rynn;
   app::Args a("eval", argv, {"--suite", "--tasks", "--trials", "--head", "--out", "--videos", "--replan", "--threads", "--open-loop",
-                                 "--open-loop-stride", "--open-loop-until", "--starts", "--decode"},
+                                 "--open-loop-stride", "--open-loop-until", "--starts", "--decode", "--gripper"},
               {"--wm-only", "--policy-only", "--blind"});
   if (a.positional().size() != 1) throw_error("rynn eval: expected one RUN_DIR (see rynn eval --help)");
   const std::string starts = a.get("--starts", "eval");  // checked before any work
@@ -88,6 +88,18 @@ int run(const std::vector<std::string>& argv) {
     if (eps.empty()) eps = train::load_episodes(cfg.data);
     return eps;
   };
+  // The gripper commands the policy may give: those of the training demos (levels), or LIBERO's -1 / +1.
+  const std::string gripper = a.get("--gripper", "levels");
+  if (gripper != "levels" && gripper != "binary")
+    throw_error("rynn eval: --gripper must be levels or binary, got '", gripper, "'");
+  std::vector<float> levels;
+  if (gripper == "levels" && !a.has("--wm-only")) {
+    if (fs::exists(cfg.data.path))
+      levels = train::gripper_levels(episodes(), run.train_episodes);
+    else
+      std::fprintf(stderr, "warning: %s: no dataset, so the gripper is binary (-1 / +1)\n", cfg.data.path.c_str());
+  }
+  rep.meta["gripper_levels"] = levels.empty() ? nlohmann::json("binary") : nlohmann::json(levels);
   const int64_t n_open_loop = a.get_int("--open-loop", 4);
   if (n_open_loop < 0) throw_error("rynn eval: --open-loop must be >= 0 (0: skip), got ", n_open_loop);
   const int64_t ol_stride = a.get_int("--open-loop-stride", train::kOpenLoopStride);
@@ -105,7 +117,7 @@ int run(const std::vector<std::string>& argv) {
     } else {
       for (auto [name, ids] : {std::pair{"val", per_task(run.val_episodes)}, std::pair{"train", per_task(run.train_episodes)}}) {
         if (ids.empty()) continue;
-        ol[name] = train::open_loop_json(train::open_loop_actions(run, episodes(), ids, ol_stride, {head, 0, a.has("--blind"), decode}, ol_until));
+        ol[name] = train::open_loop_json(train::open_loop_actions(run, episodes(), ids, ol_stride, {head, 0, a.has("--blind"), decode, levels}, ol_until));
         ol[name]["episodes"] = ids;
         // The floor a policy must beat: the training episodes' median trajectory, blind to every observation.
         auto mt = train::median_trajectory_error(episodes(), run.train_episodes, ids, *run.tok.action_bins,
@@ -140,6 +152,7 @@ int run(const std::vector<std::string>& argv) {
     po.replan = a.get_int("--replan", cfg.eval.replan);
     po.blind = a.has("--blind");
     po.decode = decode;
+    po.gripper_levels = levels;
     if (po.blind) ro.video_note = "[blind: not given to the policy]";
     auto factory = [&](const eval::PolicyRequest& r) -> std::unique_ptr<sim::Policy> {
       return std::make_unique<train::ModelPolicy>(run, r.task.instruction, po);
@@ -225,7 +238,7 @@ RYNN_COMMAND("eval", "evaluate a trained run: success rate, world-model metrics,
              "usage: rynn eval RUN_DIR [--suite S] [--tasks 0,3] [--trials N] [--head continuous|discrete]\n"
              "                 [--wm-only | --policy-only] [--blind] [--replan n] [--videos N] [--threads 2] [--open-loop 4]\n"
              "                 [--open-loop-stride 5] [--open-loop-until T] [--starts eval|train|val]\n"
-             "                 [--decode auto|parallel|causal]\n"
+             "                 [--decode auto|parallel|causal] [--gripper levels|binary]\n"
              "                 [--out DIR]\n"
              "Closed loop (LIBERO protocol): per task N trials from the fixed initial states, 10 wait steps, then\n"
              "the policy until success or the step limit; chunks execute open-loop (or re-plan every n steps).\n"
@@ -235,6 +248,9 @@ RYNN_COMMAND("eval", "evaluate a trained run: success rate, world-model metrics,
              "--decode: how a discrete head decodes its K action blocks. auto (default): as it was trained, all at once\n"
              "under the action mask, or block by block under the causal mask (sequence.action_mask: false); parallel /\n"
              "causal force one (a diagnosis: a model decoded under another mask than it learnt with).\n"
+             "--gripper: a 7-D arm's gripper command snaps to the nearest value the training demos use when they use at\n"
+             "most 8 (levels, default; rynn's experts: -1 open, 0 half open, +1 closed), else, or with binary, to LIBERO's\n"
+             "-1 / +1 by sign (what rynn did before 2026-12-19). Recorded as meta.gripper_levels.\n"
              "World model: held-out episodes rolled out autoregressively with the true actions, compared with the\n"
              "truth and with the VQ reconstruction (PSNR, SSIM, lpips_proxy, fvd_proxy: proxies use a fixed filter\n"
              "bank, not published LPIPS/FVD). --blind blanks the instruction (the instruction-blind ablation).\n"

@@ -1,7 +1,9 @@
 #include "train/model_policy.h"
 
 #include <chrono>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <set>
 
 #include "core/autograd.h"
 #include "core/check.h"
@@ -34,6 +36,29 @@ std::vector<uint8_t> resized(const std::vector<uint8_t>& img, int h, int w, int 
   return std::vector<uint8_t>(dst.data, dst.data + (size_t)size * size * 3);
 }
 }  // namespace
+
+std::vector<float> gripper_levels(const std::vector<data::Episode>& eps, const std::vector<int64_t>& ids) {
+  std::set<int64_t> seen;  // in 1e-4 units
+  for (int64_t e : ids) {
+    const data::Episode& ep = eps.at(e);
+    if (ep.action_dim != 7) return {};
+    for (size_t t = 6; t < ep.actions.size(); t += 7) {
+      seen.insert(std::llround(ep.actions[t] * 1e4));
+      if (seen.size() > 8) return {};
+    }
+  }
+  std::vector<float> out;
+  for (int64_t q : seen) out.push_back(static_cast<float>(q * 1e-4));
+  return out;
+}
+
+float snap_gripper(float v, const std::vector<float>& levels) {
+  if (levels.empty()) return v > 0 ? 1.0f : -1.0f;
+  float best = levels[0];
+  for (float l : levels)
+    if (std::fabs(v - l) < std::fabs(v - best)) best = l;
+  return best;
+}
 
 ModelPolicy::ModelPolicy(const LoadedRun& run, const std::string& instruction, ModelPolicyOptions opt)
     : run_(run), opt_(std::move(opt)), decode_(decode_mode(run.cfg, opt_.decode)) {
@@ -105,9 +130,9 @@ std::vector<std::vector<float>> ModelPolicy::predict_chunk(const sim::Observatio
       chunk.push_back(v);
     }
   }
-  // The gripper is a binary command in LIBERO's action space.
+  // The gripper takes one of a few commands: LIBERO's binary one, or the levels the demos used.
   if (D == 7)
-    for (auto& v : chunk) v[6] = v[6] > 0 ? 1.0f : -1.0f;
+    for (auto& v : chunk) v[6] = snap_gripper(v[6], opt_.gripper_levels);
   model_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++chunks_;
   return chunk;

@@ -23,7 +23,17 @@ struct ModelPolicyOptions {
   int64_t replan = 0;      // 0: execute each chunk to its end
   bool blind = false;      // instruction text blanked (the instruction-blind ablation)
   std::string decode;      // discrete head: "" (the run's, see decode_mode), "parallel" or "causal"
+  // 7-D arm actions: the gripper command (dimension 6) is snapped to the nearest of these raw values; empty:
+  // LIBERO's binary command, -1 or +1 by sign. See gripper_levels.
+  std::vector<float> gripper_levels;
 };
+// The gripper commands (action dimension 6) the episodes `ids` use, sorted, when there are at most 8 distinct
+// values (to 1e-4): the scripted experts of rynn's sim use -1 open, 0 half open (the drawer handle), +1 closed,
+// where the LIBERO binary -1 / +1 would turn every half-open step into open or closed by the sign of noise.
+// Empty (so: binary) when the actions are not 7-D or take more values (a continuous teleoperated gripper).
+std::vector<float> gripper_levels(const std::vector<data::Episode>& eps, const std::vector<int64_t>& ids);
+// v snapped to the nearest of `levels` (ties: the lower); levels empty: +1 when v > 0, else -1.
+float snap_gripper(float v, const std::vector<float>& levels);
 // The decoding of a discrete-head policy. `name` "": the run's own, all blocks at once under the action mask
 // (Parallel), or one block after another, each seeing the earlier ones, when the run was trained with the plain
 // causal mask (Causal). "parallel" / "causal": forced (a diagnosis: decode a model under another mask than it
