@@ -19,6 +19,7 @@
 #include "core/check.h"
 #include "train/distributed.h"
 #include "train/sweep.h"
+#include "train/sweep_schedule.h"
 
 extern char** environ;
 

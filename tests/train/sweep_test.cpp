@@ -16,6 +16,7 @@
 
 #include "core/check.h"
 #include "train/sweep.h"
+#include "train/sweep_schedule.h"
 #include "train/trainer.h"
 
 namespace fs = std::filesystem;
