@@ -266,7 +266,7 @@ std::string report_markdown(const EvalReport& r) {
     md << "## Open-loop actions\n\nThe predicted chunk from recorded observations against the recorded chunk, "
        << "every " << stride << "th step; mean |error| in normalised [-1, 1] units. The median trajectory of the "
        << "training episodes, blind to every observation, is the floor a policy must beat.\n\n"
-       << "| episodes | chunks | L1 (all) | L1 (first action) | L1 per dim | gripper sign agrees | median trajectory L1 |\n"
+       << "| episodes | chunks | L1 (all) | L1 (first action) | L1 per dim | gripper agrees | median trajectory L1 |\n"
        << "|---|---|---|---|---|---|---|\n";
     for (auto& [name, v] : r.meta["open_loop"].items()) {
       std::string dims;

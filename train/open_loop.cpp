@@ -50,7 +50,7 @@ OpenLoopStats compare_chunks(const std::vector<data::Episode>& eps, const std::v
           s.l1_per_dim[d] += err;
           if (k == 0) first += err;
         }
-        if (D == 7) agree += (pred[k][6] > 0) == (truth[6] > 0);
+        if (D == 7) agree += snap_gripper(pred[k][6], opt.gripper_levels) == snap_gripper(truth[6], opt.gripper_levels);
       }
       ++s.chunks;
     }
@@ -119,7 +119,8 @@ OpenLoopOptions open_loop_options(const LoadedRun& run, int64_t stride, int64_t 
 OpenLoopStats open_loop_actions(const LoadedRun& run, const std::vector<data::Episode>& eps,
                                 const std::vector<int64_t>& ids, int64_t stride, const ModelPolicyOptions& opt,
                                 int64_t until) {
-  const OpenLoopOptions o = open_loop_options(run, stride, until);
+  OpenLoopOptions o = open_loop_options(run, stride, until);
+  o.gripper_levels = opt.gripper_levels;
   return open_loop_error(eps, ids, *run.tok.action_bins, o, [&](const data::Episode& e) -> ChunkPredictor {
     auto p = std::make_shared<ModelPolicy>(run, e.instruction, opt);
     return [p](const sim::Observation& obs) { return p->predict_chunk(obs); };

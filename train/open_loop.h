@@ -29,7 +29,8 @@ struct OpenLoopStats {
   std::vector<double> l1_per_dim;   // (D) mean |pred - truth|, normalised units, over chunks x K
   double l1 = 0;                    // mean over dims
   double l1_first = 0;              // mean over dims of the chunk's first action only
-  double gripper_agree = 0;         // fraction of the K x chunks gripper commands with the recorded sign (D = 7)
+  double gripper_agree = 0;         // fraction of the K x chunks gripper commands equal to the recorded one, both
+                                    // snapped to OpenLoopOptions::gripper_levels (empty: by sign) (D = 7)
 };
 
 // One chunk predictor: called with the history's observations in order, the last call's K x D raw chunk counts.
@@ -42,6 +43,7 @@ struct OpenLoopOptions {
   int64_t until = 0;     // compare chunks starting at t < until only (0: every t); the first steps are where
                          // tasks that share a scene differ by their instruction alone
   bool wrist = true;     // fill Observation::wrist
+  std::vector<float> gripper_levels;  // the commands gripper_agree tells apart (snap_gripper; empty: -1 / +1 by sign)
 };
 
 // make(e) returns a fresh predictor (empty history) for episode e; called once per compared chunk.

@@ -26,3 +26,6 @@ runs:
     overrides: {data.generate_suite: spatial, data.path: runs/_data/small_spatial_t0}
   - name: long
     overrides: {data.generate_suite: long, data.path: runs/_data/small_long_t0}
+  # Object fails on new layouts with 20 demos (5%; 2000 more steps: 0%): six times the layouts, same steps.
+  - name: object_d120
+    overrides: {data.generate_suite: object, data.path: runs/_data/small_object_t0_d120, data.demos: 120}

@@ -109,6 +109,38 @@ TEST(OpenLoop, ZeroActionsGiveTheMeanNormalisedDistanceToZero) {
   EXPECT_NEAR(s.gripper_agree, agree / 6.0, 1e-12);
 }
 
+// Drawer demos use three gripper commands (-1 open, 0 half open, +1 closed): a half-open prediction where the demo
+// is open agrees by sign (both <= 0) but is another command, so with the levels given it must count as wrong.
+TEST(OpenLoop, GripperAgreementComparesTheSnappedCommandsNotTheirSigns) {
+  std::vector<data::Episode> eps{episode(10)};  // gripper -1 on t 0..2 and 8..9, +1 on 3..7
+  train::OpenLoopOptions o;
+  o.chunk = 1;
+  o.history = 1;
+  o.stride = 1;  // t = 0..9, one action each
+  auto b = bins();
+  auto half_open = [](const data::Episode&) -> train::ChunkPredictor {
+    return [](const sim::Observation&) { return std::vector<std::vector<float>>(1, std::vector<float>(kD, 0.0f)); };
+  };
+  auto by_sign = train::open_loop_error(eps, {0}, b, o, half_open);
+  ASSERT_EQ(by_sign.chunks, 10);
+  EXPECT_NEAR(by_sign.gripper_agree, 5.0 / 10.0, 1e-12);  // 0 reads as "open" by sign: right on the 5 open steps
+  o.gripper_levels = {-1.0f, 0.0f, 1.0f};
+  EXPECT_NEAR(train::open_loop_error(eps, {0}, b, o, half_open).gripper_agree, 0.0, 1e-12);
+  // 0.4 snaps to 0 as well; 0.6 snaps to +1 and matches the 5 closed steps.
+  auto at = [](float g) {
+    return [g](const data::Episode&) -> train::ChunkPredictor {
+      return [g](const sim::Observation&) {
+        std::vector<std::vector<float>> c(1, std::vector<float>(kD, 0.0f));
+        c[0][6] = g;
+        return c;
+      };
+    };
+  };
+  EXPECT_NEAR(train::open_loop_error(eps, {0}, b, o, at(0.4f)).gripper_agree, 0.0, 1e-12);
+  EXPECT_NEAR(train::open_loop_error(eps, {0}, b, o, at(0.6f)).gripper_agree, 5.0 / 10.0, 1e-12);
+  EXPECT_NEAR(train::open_loop_error(eps, {0}, b, o, oracle(1, 0)).gripper_agree, 1.0, 1e-12);
+}
+
 TEST(OpenLoop, APredictorSeesTheHistoryInOrderEndingAtT) {
   std::vector<data::Episode> eps{episode(8)};
   train::OpenLoopOptions o;
