@@ -120,9 +120,8 @@ int run(const std::vector<std::string>& argv) {
         ol[name] = train::open_loop_json(train::open_loop_actions(run, episodes(), ids, ol_stride, {head, 0, a.has("--blind"), decode, levels}, ol_until));
         ol[name]["episodes"] = ids;
         // The floor a policy must beat: the training episodes' median trajectory, blind to every observation.
-        train::OpenLoopOptions mo = train::open_loop_options(run, ol_stride, ol_until);
-        mo.gripper_levels = levels;
-        auto mt = train::median_trajectory_error(episodes(), run.train_episodes, ids, *run.tok.action_bins, mo);
+        auto mt = train::median_trajectory_error(episodes(), run.train_episodes, ids, *run.tok.action_bins,
+                                                 train::open_loop_options(run, ol_stride, ol_until, levels));
         ol[name]["median_trajectory"] = {{"l1", mt.l1}, {"l1_first", mt.l1_first}};
       }
     }
@@ -259,9 +258,9 @@ RYNN_COMMAND("eval", "evaluate a trained run: success rate, world-model metrics,
              "parallel (default 2). --open-loop N: action error of the predicted chunk against the recorded one on N\n"
              "held-out and N training episodes, each task in turn (every --open-loop-stride'th step, default " +
                  std::to_string(rynn::train::kOpenLoopStride) + "; normalised L1 per dim,\n"
-             "gripper agreement after --gripper's snapping; 0: skip), in report.json under meta.open_loop, with the error of the training\n"
-             "episodes' median trajectory on the same chunks (median_trajectory: the floor for a policy that sees\n"
-             "nothing). --open-loop-until T compares only\n"
+             "gripper agreement after --gripper's snapping; 0: skip), in report.json under meta.open_loop, with\n"
+             "the error of the training episodes' median trajectory on the same chunks (median_trajectory: the floor\n"
+             "for a policy that sees nothing). --open-loop-until T compares only\n"
              "chunks that start before step T (where tasks sharing a scene differ by their instruction alone).\n"
              "Writes report.json, report.md, plots/ and videos/ into RUN_DIR (or --out).",
              run);

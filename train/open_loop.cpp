@@ -106,8 +106,10 @@ OpenLoopStats median_trajectory_error(const std::vector<data::Episode>& eps, con
   });
 }
 
-OpenLoopOptions open_loop_options(const LoadedRun& run, int64_t stride, int64_t until) {
+OpenLoopOptions open_loop_options(const LoadedRun& run, int64_t stride, int64_t until,
+                                  const std::vector<float>& gripper_levels) {
   OpenLoopOptions o;
+  o.gripper_levels = gripper_levels;
   o.until = until;
   o.chunk = run.cfg.sequence.chunk;
   o.history = run.cfg.sequence.history;
@@ -119,8 +121,7 @@ OpenLoopOptions open_loop_options(const LoadedRun& run, int64_t stride, int64_t 
 OpenLoopStats open_loop_actions(const LoadedRun& run, const std::vector<data::Episode>& eps,
                                 const std::vector<int64_t>& ids, int64_t stride, const ModelPolicyOptions& opt,
                                 int64_t until) {
-  OpenLoopOptions o = open_loop_options(run, stride, until);
-  o.gripper_levels = opt.gripper_levels;
+  const OpenLoopOptions o = open_loop_options(run, stride, until, opt.gripper_levels);
   return open_loop_error(eps, ids, *run.tok.action_bins, o, [&](const data::Episode& e) -> ChunkPredictor {
     auto p = std::make_shared<ModelPolicy>(run, e.instruction, opt);
     return [p](const sim::Observation& obs) { return p->predict_chunk(obs); };

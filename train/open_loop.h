@@ -59,8 +59,10 @@ OpenLoopStats median_trajectory_error(const std::vector<data::Episode>& eps, con
                                     const std::vector<int64_t>& ids, const tok::BinTokenizer& bins,
                                     const OpenLoopOptions& opt);
 
-// The options of a trained run's comparison: K, M and wrist of its config, with stride and until.
-OpenLoopOptions open_loop_options(const LoadedRun& run, int64_t stride, int64_t until);
+// The options of a trained run's comparison: K, M and wrist of its config, with stride, until and the gripper
+// levels its policy snaps to (ModelPolicyOptions::gripper_levels; empty: by sign).
+OpenLoopOptions open_loop_options(const LoadedRun& run, int64_t stride, int64_t until,
+                                  const std::vector<float>& gripper_levels);
 
 // A trained run's policy (opt: its head and blind setting; replan is not used), K, M and wrist of its config.
 OpenLoopStats open_loop_actions(const LoadedRun& run, const std::vector<data::Episode>& eps,
