@@ -21,7 +21,8 @@ int run(const std::vector<std::string>& argv) {
   auto eps = rynn::train::load_episodes(cfg.data);
   std::string dir = a.get("--out", rynn::train::vq_dir(cfg));
   auto r = rynn::train::train_vq(cfg, eps, dir, {a.has("--resume"), a.has("--quiet")});
-  nlohmann::json j{{"dir", r.dir}, {"steps", r.steps}, {"val_psnr", r.val_psnr}, {"codebook_usage", r.codebook_usage},
+  nlohmann::json j{{"dir", r.dir}, {"steps", r.steps}, {"val_psnr", r.val_psnr},
+                   {"val_detail_psnr", r.val_detail_psnr}, {"codebook_usage", r.codebook_usage},
                    {"seconds", r.seconds}};
   std::printf("%s\n", j.dump().c_str());
   return 0;

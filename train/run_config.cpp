@@ -39,6 +39,8 @@ void VqConfig::visit(ConfigVisitor& v) {
   v.field("restart_dead_codes", restart_dead_codes, "re-initialise unused codes from the batch");
   v.field("perceptual_weight", perceptual_weight, "perceptual-feature loss weight", non_negative());
   v.field("gan_weight", gan_weight, "PatchGAN hinge loss weight (0: off)", non_negative());
+  v.field("detail_weight", detail_weight,
+          "L1 weight of high-contrast pixels: 1 + this * local contrast / its mean (0: plain L1)", non_negative());
   v.field("steps", steps, "training steps", at_least(1));
   v.field("batch", batch, "frames per step", at_least(1));
   v.field("lr", lr, "learning rate", positive());

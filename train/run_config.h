@@ -41,6 +41,7 @@ struct VqConfig {
   bool restart_dead_codes = true;
   double perceptual_weight = 0.1;
   double gan_weight = 0.0;
+  double detail_weight = 0.0;  // > 0: the L1 term weights each pixel by 1 + this * its local contrast (nn/vq/losses.h)
   int64_t steps = 2000;
   int64_t batch = 16;
   double lr = 2e-3;

@@ -80,13 +80,38 @@ double psnr_u8(const uint8_t* a, const uint8_t* b, size_t n) {
   return mse <= 0 ? 100.0 : 10.0 * std::log10(1.0 / mse);
 }
 
-// Mean PSNR and code usage over the validation frames.
-std::pair<double, double> validate(nn::vq::VqGan& model, const Frames& val, int64_t codebook) {
+// PSNR over the pixels of the top decile of d (nn/vq/losses.h detail_weights) of the original image n of x:
+// edges and small objects, where a plain PSNR is dominated by the flat table and wall.
+double detail_psnr_u8(const Tensor& x, int64_t n, const uint8_t* rec, const uint8_t* orig) {
+  Tensor d = nn::vq::detail_weights(slice(x, 0, n, n + 1), 1.0f);  // (1, 1, H, W)
+  std::vector<float> v = d.to_vector(), sorted = v;
+  const size_t k = sorted.size() * 9 / 10;
+  std::nth_element(sorted.begin(), sorted.begin() + (long)k, sorted.end());
+  const float cut = sorted[k];
+  double mse = 0;
+  size_t cnt = 0;
+  for (size_t p = 0; p < v.size(); ++p)
+    if (v[p] >= cut)
+      for (int c = 0; c < 3; ++c) {
+        double e = (rec[p * 3 + c] - orig[p * 3 + c]) / 255.0;
+        mse += e * e;
+        ++cnt;
+      }
+  mse /= std::max<size_t>(1, cnt);
+  return mse <= 0 ? 100.0 : 10.0 * std::log10(1.0 / mse);
+}
+
+struct Validation {
+  double psnr = 0, detail_psnr = 0, usage = 0;
+};
+
+// Mean PSNR (all pixels and the detail decile) and code usage over the validation frames.
+Validation validate(nn::vq::VqGan& model, const Frames& val, int64_t codebook) {
   NoGradGuard ng;
   bool was = model.training();
   model.eval();
   Rng rng(0);
-  double psnr = 0;
+  double psnr = 0, detail = 0;
   std::set<int64_t> used;
   for (size_t s = 0; s < val.ptr.size(); s += 32) {
     std::vector<int64_t> idx;
@@ -99,10 +124,12 @@ std::pair<double, double> validate(nn::vq::VqGan& model, const Frames& val, int6
     for (size_t n = 0; n < idx.size(); ++n) {
       auto img = tok::tensor_to_image(rec, (int64_t)n);
       psnr += psnr_u8(img.data(), v[n].pixels, img.size());
+      detail += detail_psnr_u8(x, (int64_t)n, img.data(), v[n].pixels);
     }
   }
   model.train(was);
-  return {psnr / std::max<size_t>(1, val.ptr.size()), (double)used.size() / codebook};
+  const double nv = (double)std::max<size_t>(1, val.ptr.size());
+  return {psnr / nv, detail / nv, (double)used.size() / codebook};
 }
 
 void write_recon_png(nn::vq::VqGan& model, const Frames& val, const fs::path& path) {
@@ -197,7 +224,9 @@ VqTrainResult train_vq(const RunConfig& cfg, const std::vector<data::Episode>& e
     Tensor x = tok::images_to_tensor(views(train, idx));
     optim.zero_grad();
     nn::vq::VqGanOutput out = model->forward(x, noise_rng);
-    Tensor rec_l1 = l1_loss(out.recon, x);
+    Tensor rec_l1 = vc.detail_weight > 0
+                        ? nn::vq::weighted_l1(out.recon, x, nn::vq::detail_weights(x, (float)vc.detail_weight))
+                        : l1_loss(out.recon, x);
     Tensor loss = add(rec_l1, out.q.loss);
     if (vc.perceptual_weight > 0) loss = add(loss, scale(perceptual(out.recon, x), (float)vc.perceptual_weight));
     if (disc && step > vc.steps / 2) loss = add(loss, scale(nn::vq::hinge_g_loss(disc->forward(out.recon)), (float)vc.gan_weight));
@@ -216,13 +245,15 @@ VqTrainResult train_vq(const RunConfig& cfg, const std::vector<data::Episode>& e
                         {"step_ms", 1000 * std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count()}};
     if (done % vc.val_every == 0 || done == vc.steps) {
       auto tv = std::chrono::steady_clock::now();
-      auto [psnr, usage] = validate(*model, val, vc.codebook);
+      Validation va = validate(*model, val, vc.codebook);
       line["val_ms"] = 1000 * std::chrono::duration<double>(std::chrono::steady_clock::now() - tv).count();
       line["elapsed_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      line["val_psnr"] = psnr;
-      line["codebook_usage"] = usage;
-      res.val_psnr = psnr;
-      res.codebook_usage = usage;
+      line["val_psnr"] = va.psnr;
+      line["val_detail_psnr"] = va.detail_psnr;
+      line["codebook_usage"] = va.usage;
+      res.val_psnr = va.psnr;
+      res.val_detail_psnr = va.detail_psnr;
+      res.codebook_usage = va.usage;
       // Resumable state.
       fs::path tmp = fs::path(dir) / "train_state.tmp";
       fs::remove_all(tmp);
@@ -254,14 +285,16 @@ VqTrainResult train_vq(const RunConfig& cfg, const std::vector<data::Episode>& e
   }
   if (res.steps == 0) res.steps = start;
   if (res.val_psnr == 0) {
-    auto [psnr, usage] = validate(*model, val, vc.codebook);
-    res.val_psnr = psnr;
-    res.codebook_usage = usage;
+    Validation va = validate(*model, val, vc.codebook);
+    res.val_psnr = va.psnr;
+    res.val_detail_psnr = va.detail_psnr;
+    res.codebook_usage = va.usage;
   }
   tok::VqImageTokenizer::save(dir, *model);
   write_recon_png(*model, val, fs::path(dir) / "recon.png");
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  nlohmann::json summary{{"steps", res.steps},          {"val_psnr", res.val_psnr}, {"codebook_usage", res.codebook_usage},
+  nlohmann::json summary{{"steps", res.steps},          {"val_psnr", res.val_psnr},
+                         {"val_detail_psnr", res.val_detail_psnr}, {"codebook_usage", res.codebook_usage},
                          {"seconds_this_process", res.seconds},
                          {"cpu_seconds_this_process", (double)std::clock() / CLOCKS_PER_SEC},  // all threads; wall time is inflated on a loaded machine
                          {"threads", num_threads()}, {"train_frames", N}, {"val_frames", (int64_t)val.ptr.size()},

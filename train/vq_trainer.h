@@ -21,6 +21,7 @@ struct VqTrainResult {
   std::string dir;
   int64_t steps = 0;
   double val_psnr = 0;        // dB, mean over validation frames
+  double val_detail_psnr = 0; // dB, over each frame's top decile of local contrast (edges, small objects)
   double codebook_usage = 0;  // fraction of codes used on the validation frames
   double seconds = 0;
 };

@@ -1,6 +1,9 @@
 // VQ-GAN against the PyTorch fixture (forward, code indices, every gradient), quantiser options, losses.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "core/autograd.h"
@@ -145,4 +148,63 @@ TEST(VqLosses, PerceptualIsZeroOnlyForEqualImagesAndHingeLossesHaveTheirValues) 
   EXPECT_EQ(leaky_relu(Tensor::from({-1.0f, 2.0f}, {2})).to_vector(), (std::vector<float>{-0.2f, 2.0f}));
   PatchDiscriminator d(3, 8, 2, rng);
   EXPECT_EQ(d.forward(Tensor::uniform({1, 3, 32, 32}, rng, -1, 1)).shape(), (Shape{1, 1, 7, 7}));  // 32 -> 16 -> 8, then 4x4 stride 1 pad 1
+}
+
+// A flat grey image with one 2x2 red square: the square and its rim get the weight, the far table stays at 1;
+// an error on the square costs (with strength 4) several times the same error on the table, and strength 0 is
+// the plain L1.
+TEST(VqLosses, DetailWeightsRaiseSmallObjectsAndWeightedL1IsAWeightedMean) {
+  const int64_t H = 16, W = 16;
+  std::vector<float> px(3 * H * W, 0.2f);
+  for (int64_t y = 7; y < 9; ++y)
+    for (int64_t x = 7; x < 9; ++x) px[0 * H * W + y * W + x] = 0.9f;  // red channel only
+  Tensor img = Tensor::from(px, {1, 3, H, W});
+  Tensor w = detail_weights(img, 4.0f);
+  ASSERT_EQ(w.shape(), (Shape{1, 1, H, W}));
+  auto wv = w.to_vector();
+  EXPECT_FLOAT_EQ(wv[0], 1.0f);              // corner: its 5x5 window is flat
+  EXPECT_FLOAT_EQ(wv[2 * W + 12], 1.0f);     // far from the square
+  EXPECT_GT(wv[7 * W + 7], 20.0f);           // on the square: d = (0.7 - 2.8/25) / 3, mean d small
+  double mean_w = 0;
+  for (float v : wv) mean_w += v;
+  EXPECT_NEAR(mean_w / (H * W), 5.0, 1e-4);  // 1 + strength * mean(d / mean d)
+  // By hand at (7, 7): d = |0.9 - (0.2 * 21 + 0.9 * 4) / 25| / 3 = 0.088 (only the red channel differs).
+  double d77 = std::fabs(0.9 - (0.2 * 21 + 0.9 * 4) / 25.0) / 3.0;
+  double dsum = 0;
+  for (int64_t y = 0; y < H; ++y)
+    for (int64_t x = 0; x < W; ++x) {
+      double s = 0;
+      for (int64_t dy = -2; dy <= 2; ++dy)
+        for (int64_t dx = -2; dx <= 2; ++dx) {
+          int64_t yy = std::clamp<int64_t>(y + dy, 0, H - 1), xx = std::clamp<int64_t>(x + dx, 0, W - 1);
+          s += px[yy * W + xx];
+        }
+      dsum += std::fabs(px[y * W + x] - s / 25.0) / 3.0;
+    }
+  EXPECT_NEAR(wv[7 * W + 7], 1.0 + 4.0 * d77 / (dsum / (H * W)), 1e-3);
+
+  // weighted_l1: strength 0 is l1_loss; an error on the square costs more than on the table.
+  Rng rng(9);
+  Tensor pred = add(img, Tensor::randn({1, 3, H, W}, rng, 0.1f));
+  EXPECT_NEAR(weighted_l1(pred, img, detail_weights(img, 0.0f)).item(), l1_loss(pred, img).item(), 1e-6);
+  std::vector<float> on(px), off(px);
+  on[7 * W + 7] += 0.5f;
+  off[2 * W + 12] += 0.5f;
+  float e_on = weighted_l1(Tensor::from(on, {1, 3, H, W}), img, w).item();
+  float e_off = weighted_l1(Tensor::from(off, {1, 3, H, W}), img, w).item();
+  EXPECT_NEAR(e_off, 0.5 / (3 * mean_w), 1e-6);
+  EXPECT_NEAR(e_on / e_off, wv[7 * W + 7], 1e-3);
+  // Gradient by finite differences through pred.
+  Tensor p = Tensor::from(pred.to_vector(), {1, 3, H, W}).requires_grad_();
+  weighted_l1(p, img, w).backward();
+  auto g = p.grad().to_vector(), base = p.to_vector();
+  for (int64_t i : {int64_t{0}, 7 * W + 7, 2 * H * W + 40}) {
+    auto up = base, dn = base;
+    up[i] += 1e-3f;
+    dn[i] -= 1e-3f;
+    double fd = (weighted_l1(Tensor::from(up, {1, 3, H, W}), img, w).item() -
+                 weighted_l1(Tensor::from(dn, {1, 3, H, W}), img, w).item()) / 2e-3;
+    EXPECT_NEAR(g[i], fd, 2e-4 * std::max(1.0, std::fabs(fd)) + 1e-6) << "element " << i;
+  }
+  EXPECT_THROW(weighted_l1(pred, img, Tensor::ones({1, 3, H, W})), std::exception);
 }
