@@ -46,7 +46,7 @@ const ObjectDef& find_object(const TaskDef& t, const std::string& name) {
 }
 
 std::vector<std::string> registered_suites() {
-  return {"spatial", "object", "goal", "long", "so100_block", "so100_strawberry"};
+  return {"spatial", "object", "goal", "long", "so100_block", "so100_strawberry", "spatial_pair", "object_pair"};
 }
 
 const std::vector<TaskDef>& suite_tasks(const std::string& suite) {
@@ -58,6 +58,8 @@ const std::vector<TaskDef>& suite_tasks(const std::string& suite) {
     m["long"] = long_suite();
     m["so100_block"] = so100_suite("so100_block");
     m["so100_strawberry"] = so100_suite("so100_strawberry");
+    m["spatial_pair"] = spatial_pair_suite();
+    m["object_pair"] = object_pair_suite();
     return m;
   }();
   auto it = all.find(suite);

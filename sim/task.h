@@ -78,6 +78,8 @@ std::vector<TaskDef> spatial_suite();
 std::vector<TaskDef> object_suite();
 std::vector<TaskDef> goal_suite();
 std::vector<TaskDef> long_suite();
+std::vector<TaskDef> spatial_pair_suite();  // instruction probes: 2 tasks on one layout (suites_libero.cpp)
+std::vector<TaskDef> object_pair_suite();
 std::vector<TaskDef> so100_suite(const std::string& name);  // "so100_block", "so100_strawberry"
 
 }  // namespace rynn::sim

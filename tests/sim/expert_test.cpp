@@ -23,6 +23,7 @@ bool solves(const std::string& suite, int task, int init, int* steps = nullptr) 
   if (steps) *steps = r.length;
   return r.success;
 }
+Goal tasks_goal(const std::string& suite, int task) { return Env::make(suite, task, 0)->def().goals[0]; }
 }  // namespace
 
 TEST(SimExpert, SolvesOneTaskOfEachKind) {
@@ -67,6 +68,33 @@ TEST(SimExpert, NotSolvedByDoingNothing) {
       for (int i = 0; i < 5; ++i) env->step({0, 0, 0, 0, 0, 0, -1});
       EXPECT_FALSE(env->success()) << suite << "/" << task;
     }
+}
+
+TEST(SimExpert, InstructionProbePairsShareTheirScenesAndDifferInTheGoal) {
+  // spatial_pair / object_pair: task 0 is task 0 of spatial / object; task 1 moves the other bowl / the tomato
+  // sauce. Initial state k is the same scene for both (only the instruction differs), each expert solves its own
+  // task and leaves the other's goal unmet.
+  for (const char* suite : {"spatial_pair", "object_pair"}) {
+    auto ts = tasks(suite);
+    ASSERT_EQ(ts.size(), 2u) << suite;
+    EXPECT_NE(ts[0].instruction, ts[1].instruction);
+    const std::string base = std::string(suite) == "spatial_pair" ? "spatial" : "object";
+    EXPECT_EQ(ts[0].instruction, tasks(base)[0].instruction);
+    auto a = Env::make(suite, 0, 0), b = Env::make(suite, 1, 0);
+    for (int init : {0, 13}) EXPECT_EQ(a->init_state(init), b->init_state(init)) << suite << " init " << init;
+    a->reset_demo(2);
+    b->reset_demo(2);
+    EXPECT_EQ(a->sim_state(), b->sim_state()) << suite << ": demo layouts";
+    for (int task : {0, 1}) {
+      auto env = Env::make(suite, task, 0);
+      auto expert = make_expert(*env, 7);
+      RolloutOptions opt;
+      opt.record = false;
+      auto r = run_episode(*env, *expert, 3, opt);
+      EXPECT_TRUE(r.success) << suite << "/" << task;
+      EXPECT_FALSE(goal_met(*env, tasks_goal(suite, 1 - task))) << suite << "/" << task << " also did the other task";
+    }
+  }
 }
 
 TEST(SimExpert, SameSeedSameEpisode) {
