@@ -29,8 +29,3 @@ runs:
   # Object fails on new layouts with 20 demos (5%; 2000 more steps: 0%): six times the layouts, same steps.
   - name: object_d120
     overrides: {data.generate_suite: object, data.path: runs/_data/small_object_t0_d120, data.demos: 120}
-  # The plain-L1 tokenizer turns the groceries into smudges: the same 120 demos with configs/small/vq_detail.yaml
-  # (run `rynn tokenizer train configs/small/vq_detail.yaml` first).
-  - name: object_d120_detail
-    overrides: {data.generate_suite: object, data.path: runs/_data/small_object_t0_d120, data.demos: 120,
-                vq.dir: runs/_data/small_vq_detail}
