@@ -80,27 +80,6 @@ double psnr_u8(const uint8_t* a, const uint8_t* b, size_t n) {
   return mse <= 0 ? 100.0 : 10.0 * std::log10(1.0 / mse);
 }
 
-// PSNR over the pixels of the top decile of d (nn/vq/losses.h detail_weights) of the original image n of x:
-// edges and small objects, where a plain PSNR is dominated by the flat table and wall.
-double detail_psnr_u8(const Tensor& x, int64_t n, const uint8_t* rec, const uint8_t* orig) {
-  Tensor d = nn::vq::detail_weights(slice(x, 0, n, n + 1), 1.0f);  // (1, 1, H, W)
-  std::vector<float> v = d.to_vector(), sorted = v;
-  const size_t k = sorted.size() * 9 / 10;
-  std::nth_element(sorted.begin(), sorted.begin() + (long)k, sorted.end());
-  const float cut = sorted[k];
-  double mse = 0;
-  size_t cnt = 0;
-  for (size_t p = 0; p < v.size(); ++p)
-    if (v[p] >= cut)
-      for (int c = 0; c < 3; ++c) {
-        double e = (rec[p * 3 + c] - orig[p * 3 + c]) / 255.0;
-        mse += e * e;
-        ++cnt;
-      }
-  mse /= std::max<size_t>(1, cnt);
-  return mse <= 0 ? 100.0 : 10.0 * std::log10(1.0 / mse);
-}
-
 struct Validation {
   double psnr = 0, detail_psnr = 0, usage = 0;
 };
@@ -124,7 +103,7 @@ Validation validate(nn::vq::VqGan& model, const Frames& val, int64_t codebook) {
     for (size_t n = 0; n < idx.size(); ++n) {
       auto img = tok::tensor_to_image(rec, (int64_t)n);
       psnr += psnr_u8(img.data(), v[n].pixels, img.size());
-      detail += detail_psnr_u8(x, (int64_t)n, img.data(), v[n].pixels);
+      detail += detail_psnr(v[n], img.data());
     }
   }
   model.train(was);
@@ -160,6 +139,28 @@ void write_recon_png(nn::vq::VqGan& model, const Frames& val, const fs::path& pa
 }
 
 }  // namespace
+
+double detail_psnr(const tok::ImageView& orig, const uint8_t* rec) {
+  RYNN_CHECK(orig.channels == 3 && orig.height > 0 && orig.width > 0)
+      << "detail_psnr: image " << orig.height << "x" << orig.width << "x" << orig.channels << " is not RGB";
+  const std::vector<float> v = nn::vq::detail_weights(tok::images_to_tensor({orig}), 1.0f).to_vector();
+  // The n / 10 pixels of highest d; ties (flat regions) go to the lower index, so the count is exact.
+  std::vector<size_t> idx(v.size());
+  for (size_t p = 0; p < idx.size(); ++p) idx[p] = p;
+  const size_t top = std::max<size_t>(1, v.size() / 10);
+  std::nth_element(idx.begin(), idx.begin() + (long)(top - 1), idx.end(),
+                   [&](size_t a, size_t b) { return v[a] > v[b] || (v[a] == v[b] && a < b); });
+  double mse = 0;
+  size_t cnt = 0;
+  for (size_t i = 0; i < top; ++i)
+    for (int c = 0; c < 3; ++c) {
+      double e = (rec[idx[i] * 3 + c] - orig.pixels[idx[i] * 3 + c]) / 255.0;
+      mse += e * e;
+      ++cnt;
+    }
+  mse /= (double)std::max<size_t>(1, cnt);
+  return mse <= 0 ? 100.0 : 10.0 * std::log10(1.0 / mse);
+}
 
 VqTrainResult train_vq(const RunConfig& cfg, const std::vector<data::Episode>& eps, const std::string& dir,
                        const VqTrainOptions& opt) {

@@ -8,6 +8,7 @@
 
 #include "data/episode.h"
 #include "nn/vq/vqgan_config.h"
+#include "tokenizers/image_codes.h"
 #include "train/run_config.h"
 
 namespace rynn::train {
@@ -27,6 +28,9 @@ struct VqTrainResult {
 };
 
 nn::vq::VqGanConfig vq_model_config(const RunConfig& cfg);
+// PSNR of rec (H, W, 3) u8 against orig over orig's top decile of local contrast (d of nn::vq::detail_weights:
+// edges and small objects), where the plain PSNR is dominated by the flat table and wall.
+double detail_psnr(const tok::ImageView& orig, const uint8_t* rec);
 VqTrainResult train_vq(const RunConfig& cfg, const std::vector<data::Episode>& eps, const std::string& dir,
                        const VqTrainOptions& opt = {});
 
