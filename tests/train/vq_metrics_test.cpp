@@ -33,7 +33,8 @@ TEST(VqMetrics, DetailPsnrSeesAnErasedSmallObjectThePlainPsnrHides) {
   // both reconstructions leave exact or off by 12) sees it gone.
   const double can = 9 * (std::pow(100 / 255.0, 2) + std::pow(120 / 255.0, 2));
   EXPECT_NEAR(detail_psnr(view, erased.data()), 10 * std::log10(102 * 3 / can), 1e-6);
-  EXPECT_NEAR(detail_psnr(view, offset.data()), 10 * std::log10(102 * 3 / ((93 * 3 + 9) * std::pow(12 / 255.0, 2))), 1e-6);
+  const double off = (93 * 3 + 9) * std::pow(12 / 255.0, 2);  // 93 pixels off in 3 channels, the can in blue only
+  EXPECT_NEAR(detail_psnr(view, offset.data()), 10 * std::log10(102 * 3 / off), 1e-6);
   EXPECT_LT(detail_psnr(view, erased.data()) + 5, detail_psnr(view, offset.data()));
   EXPECT_EQ(detail_psnr(view, orig.data()), 100.0);
   rynn::tok::ImageView grey{orig.data(), H, W, 1};
