@@ -290,31 +290,32 @@ std::vector<TaskDef> long_suite() {
 }
 
 // Instruction probes: two tasks on one layout (the same seed, so initial state k of both is the same scene),
-// told apart by the instruction only. Task 0 of each is task 0 of its LIBERO-style suite.
-std::vector<TaskDef> spatial_pair_suite() {
-  std::vector<TaskDef> s = {spatial_suite()[0], spatial_suite()[0]};
-  TaskDef& b = s[1];
-  b.name = "bowl_behind_plate";
-  b.instruction = "pick up the black bowl behind the plate and place it on the plate";  // bowl_b at (-0.2, -0.1)
-  b.goals = {place("bowl_b", "plate")};
-  for (size_t i = 0; i < s.size(); ++i) {
-    s[i].suite = "spatial_pair";
-    s[i].seed = task("spatial_pair", 0, "", "", 0).seed;
+// told apart by the instruction only. Task 0 is `base`, task 1 the same scene with another instruction and goal.
+namespace {
+std::vector<TaskDef> probe_pair(const std::string& suite, const TaskDef& base, const std::string& name,
+                                const std::string& instruction, const Goal& goal) {
+  std::vector<TaskDef> s = {base, base};
+  s[1].name = name;
+  s[1].instruction = instruction;
+  s[1].goals = {goal};
+  const auto seed = task(suite, 0, "", "", 0).seed;
+  for (TaskDef& t : s) {
+    t.suite = suite;
+    t.seed = seed;
   }
   return s;
 }
+}  // namespace
 
-std::vector<TaskDef> object_pair_suite() {
-  std::vector<TaskDef> s = {object_suite()[0], object_suite()[0]};  // soup, bbq sauce, tomato sauce, milk, juice
-  TaskDef& b = s[1];
-  b.name = "pick_up_tomato_sauce";
-  b.instruction = "pick up the tomato sauce and place it in the basket";
-  b.goals = {into("tomato_sauce", "basket")};
-  for (size_t i = 0; i < s.size(); ++i) {
-    s[i].suite = "object_pair";
-    s[i].seed = task("object_pair", 0, "", "", 0).seed;
-  }
-  return s;
+std::vector<TaskDef> spatial_pair_suite() {
+  return probe_pair("spatial_pair", spatial_suite()[0], "bowl_behind_plate",
+                    "pick up the black bowl behind the plate and place it on the plate",  // bowl_b at (-0.2, -0.1)
+                    place("bowl_b", "plate"));
+}
+
+std::vector<TaskDef> object_pair_suite() {  // soup, bbq sauce, tomato sauce, milk, juice
+  return probe_pair("object_pair", object_suite()[0], "pick_up_tomato_sauce",
+                    "pick up the tomato sauce and place it in the basket", into("tomato_sauce", "basket"));
 }
 
 }  // namespace rynn::sim

@@ -9,6 +9,7 @@
 #include "sim/env.h"
 #include "sim/goals.h"
 #include "sim/rollout.h"
+#include "sim/task.h"
 #include "sim/so100_ik.h"
 
 using namespace rynn::sim;
@@ -23,7 +24,6 @@ bool solves(const std::string& suite, int task, int init, int* steps = nullptr) 
   if (steps) *steps = r.length;
   return r.success;
 }
-Goal tasks_goal(const std::string& suite, int task) { return Env::make(suite, task, 0)->def().goals[0]; }
 }  // namespace
 
 TEST(SimExpert, SolvesOneTaskOfEachKind) {
@@ -92,7 +92,7 @@ TEST(SimExpert, InstructionProbePairsShareTheirScenesAndDifferInTheGoal) {
       opt.record = false;
       auto r = run_episode(*env, *expert, 3, opt);
       EXPECT_TRUE(r.success) << suite << "/" << task;
-      EXPECT_FALSE(goal_met(*env, tasks_goal(suite, 1 - task))) << suite << "/" << task << " also did the other task";
+      EXPECT_FALSE(goal_met(*env, suite_tasks(suite)[1 - task].goals[0])) << suite << "/" << task << " also did the other task";
     }
   }
 }
