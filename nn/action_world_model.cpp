@@ -110,7 +110,8 @@ ActionWorldModelLosses ActionWorldModel::forward(const ActionWorldModelBatch& b,
         state = index_select(b.state, 0, idx);
       }
       Tensor hidden = index_select(o.hidden, 0, idx);  // (n, T, d_model)
-      Tensor pred = action_head->forward(hidden, plen, drop_rng, state, head_text(b.ids, rows, plen, hidden));
+      Tensor pred = action_head->forward(hidden, head_context(b.ids, rows, plen), drop_rng, state,
+                                         head_text(b.ids, rows, plen, hidden));
       L.l1 = l1_loss(pred, index_select(b.actions, 0, idx));
       L.total = add(L.total, scale(L.l1, cfg_.alpha));
     }
@@ -124,7 +125,24 @@ Tensor ActionWorldModel::predict_actions(const Tensor& ids, const Tensor& mask, 
   DecoderOutput o = decoder.forward(ids, mask, Tensor(), false);
   std::vector<int64_t> rows(ids.size(0));
   for (size_t i = 0; i < rows.size(); ++i) rows[i] = (int64_t)i;
-  return action_head->forward(o.hidden, prefix_len, rng, state, head_text(ids, rows, prefix_len, o.hidden));
+  return action_head->forward(o.hidden, head_context(ids, rows, prefix_len), rng, state,
+                              head_text(ids, rows, prefix_len, o.hidden));
+}
+
+std::vector<int64_t> ActionWorldModel::head_context(const Tensor& ids, const std::vector<int64_t>& rows,
+                                                    const std::vector<int64_t>& prefix_len) const {
+  if (cfg_.act_start_id < 0) return prefix_len;
+  RYNN_CHECK(ids.dim() == 2 && rows.size() == prefix_len.size()) << "head context: ids " << to_string(ids.shape());
+  const int64_t T = ids.size(1);
+  Tensor c = ids.contiguous();
+  std::vector<int64_t> n(prefix_len.size());
+  for (size_t i = 0; i < rows.size(); ++i) {
+    RYNN_CHECK(prefix_len[i] < T && c.data_i64()[rows[i] * T + prefix_len[i]] == cfg_.act_start_id)
+        << "head context: row " << rows[i] << " has no action-start token (id " << cfg_.act_start_id
+        << ") after its prefix of " << prefix_len[i] << " (ids " << to_string(ids.shape()) << ")";
+    n[i] = prefix_len[i] + 1;
+  }
+  return n;
 }
 
 }  // namespace rynn::nn

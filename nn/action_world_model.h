@@ -21,6 +21,11 @@ struct ActionWorldModelConfig {
   float image_class_weight = 0.04f;  // CE class weight on image-code ids (reference); 1 elsewhere
   int64_t image_id_lo = 0, image_id_hi = 0;  // image-code ids [lo, hi); empty range: no class weights
   int64_t text_id_lo = 0, text_id_hi = 0;    // text ids [lo, hi): the prompt positions pooled for a head with text
+  // >= 0 (model.head_context: act_start; not in the paper): the head's context also holds the first action
+  // block's start token, which must follow the prefix (ids[b][prefix_len[b]] == act_start_id). Its decoder state
+  // sees the prefix and itself under either mask, the same in training and at inference, and the discrete CE
+  // trains it to predict the chunk's first action token. -1: the prefix alone (the reference).
+  int64_t act_start_id = -1;
 };
 
 // Labels are aligned with ids (HF convention): labels[b][t] is the target of the logits at t-1.
@@ -45,7 +50,8 @@ class ActionWorldModel : public Module {
   ActionWorldModel(const ActionWorldModelConfig& cfg, Rng& rng);
   ActionWorldModelLosses forward(const ActionWorldModelBatch& batch, Rng& drop_rng) const;
   // Continuous chunk (B, K, D) for prompts whose context is the whole of `ids` (B, T) under `mask`; state (B, S)
-  // exactly when the head has state_dim > 0.
+  // exactly when the head has state_dim > 0. With act_start_id >= 0 the prompt ends with that token:
+  // ids[b][prefix_len[b]] == act_start_id, and the head reads prefix_len[b] + 1 positions.
   Tensor predict_actions(const Tensor& ids, const Tensor& mask, const std::vector<int64_t>& prefix_len, Rng& rng,
                          const Tensor& state = Tensor()) const;
   const ActionWorldModelConfig& config() const { return cfg_; }
@@ -61,6 +67,9 @@ class ActionWorldModel : public Module {
   // The pooled text (n, d_model) of the selected rows for a head with text, else undefined; hidden (n, T, d).
   Tensor head_text(const Tensor& ids, const std::vector<int64_t>& rows, const std::vector<int64_t>& prefix_len,
                    const Tensor& hidden) const;
+  // The head's context lengths: prefix_len, or prefix_len + 1 with the act_start token (checked in ids).
+  std::vector<int64_t> head_context(const Tensor& ids, const std::vector<int64_t>& rows,
+                                    const std::vector<int64_t>& prefix_len) const;
 
  public:
   Decoder decoder;  // its parameters keep the HF names ("model.*", "lm_head.*")

@@ -117,7 +117,10 @@ std::vector<std::vector<float>> ModelPolicy::predict_chunk(const sim::Observatio
       chunk.push_back(run_.tok.action_bins->decode(bins.data()));
     }
   } else {
-    Tensor mask = Tensor::from_u8(tok::causal_mask((int32_t)P), {1, P, P});
+    // A head that reads the first action block's start token too gets it after the prefix (s.ids[P]).
+    const int64_t C = P + (run_.model->config().act_start_id >= 0 ? 1 : 0);
+    if (C > P) tid = Tensor::from_i64(std::vector<int64_t>(s.ids.begin(), s.ids.begin() + C), {1, C});
+    Tensor mask = Tensor::from_u8(tok::causal_mask((int32_t)C), {1, C, C});
     Rng rng(0);
     Tensor state;  // (1, S) for a head that takes the state (model.head_state)
     if (run_.model->config().head.state_dim > 0)

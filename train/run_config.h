@@ -80,6 +80,7 @@ struct ModelConfig {
   std::string embed_init = "random";      // random | structured (train/embed_init.h: codebook / bin features)
   bool head_state = false;                // the Action Transformer also gets the normalised state (not in the paper)
   bool head_text = false;                 // ... and the pooled instruction, added to its queries (not in the paper)
+  std::string head_context = "prefix";    // prefix (reference) | act_start: + the first action block's start token
   double dropout = 0.0;
   void visit(ConfigVisitor& v);
 };

@@ -58,6 +58,7 @@ nn::ActionWorldModelConfig model_config(const RunConfig& cfg, const tok::Vocab& 
   const auto& t = vocab.range(tok::RangeKind::kText);
   m.text_id_lo = t.begin;
   m.text_id_hi = t.end;
+  m.act_start_id = cfg.model.head_context == "act_start" ? vocab.special(tok::Special::kActStart) : -1;
   return m;
 }
 

@@ -172,6 +172,20 @@ TEST(RunConfigDefaults, ModelDropoutsReachTheModel) {
                   0.0f);
 }
 
+// model.head_context: act_start gives the head the vocabulary's action-start id; the default (the reference) none.
+TEST(RunConfigDefaults, HeadContextSetsTheActionStartId) {
+  const std::string f = config_file("head_context", "name: r\n");
+  tok::VocabConfig vc;
+  vc.text_size = 40;
+  vc.codebook_size = 16;
+  tok::Vocab vocab(vc);
+  EXPECT_EQ(model_config(rynn::train::load_run_config(f), vocab, 7, 8).act_start_id, -1);
+  EXPECT_EQ(model_config(rynn::train::load_run_config(f, {"model.head_context=act_start"}), vocab, 7, 8).act_start_id,
+            vocab.special(tok::Special::kActStart));
+  EXPECT_NE(load_error(f, {"model.head_context=actions"}).find("model.head_context"), std::string::npos)
+      << load_error(f, {"model.head_context=actions"});
+}
+
 // eval.seed would seed nothing (the evaluation is deterministic), so a value other than 0 is refused, not ignored.
 TEST(RunConfigDefaults, EvalSeedOtherThanZeroIsAnError) {
   const std::string f = config_file("eval_seed", "name: r\neval:\n  seed: 0\n");
