@@ -5,6 +5,8 @@
 #   rynn train configs/small/spatial_pair.yaml
 #   rynn eval runs/spatial_pair --trials 20
 #   rynn eval runs/spatial_pair --trials 20 --blind --policy-only --out runs/spatial_pair/blind   # instruction blanked
+# Measured 2026-12-21: the Action Transformer 0/40; the same model's action tokens 25/40, and 6/40 blind:
+#   rynn eval runs/spatial_pair --trials 20 --head discrete --policy-only [--blind] --out runs/spatial_pair/discrete_head
 base: spatial_continuous.yaml
 name: spatial_pair
 data:
