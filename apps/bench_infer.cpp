@@ -47,6 +47,9 @@ int run(const std::vector<std::string>& argv) {
   c.decoder = spec.d;
   c.head = spec.h;
   c.use_head = true;
+  const int64_t V = c.decoder.vocab, K = spec.K, D = spec.D;
+  const int64_t act_start = V - 2;  // stand-in ids for the action block's start / end tokens
+  if (spec.head_context == "act_start") c.act_start_id = act_start;
   const int64_t params = c.decoder.num_parameters() + c.head.num_parameters();
   if (params > 2'000'000'000)
     rynn::throw_error(args.require("--config"), ": ", params, " parameters: too large to allocate for a benchmark here");
@@ -54,17 +57,21 @@ int run(const std::vector<std::string>& argv) {
   rynn::nn::ActionWorldModel m(c, rng);
   m.eval();
   rynn::NoGradGuard ng;
-  const int64_t V = c.decoder.vocab, K = spec.K, D = spec.D;
   const int64_t P = spec.vla - K * (D + 2);  // VLA prompt: everything before the action blocks
   std::vector<int64_t> ids(P);
-  for (auto& x : ids) x = rng.randint(V);
+  for (auto& x : ids) x = rng.randint(V - 2);
   rynn::Tensor prompt = rynn::Tensor::from_i64(ids, {1, P});
+  // The head's input: the prompt, and with model.head_context: act_start the first block's start token too.
+  std::vector<int64_t> head_ids = ids;
+  if (c.act_start_id >= 0) head_ids.push_back(act_start);
+  const int64_t Ph = (int64_t)head_ids.size();
+  rynn::Tensor head_prompt = rynn::Tensor::from_i64(head_ids, {1, Ph});
 
-  double t_cont = median_s(reps, [&] { m.predict_actions(prompt, rynn::nn::causal_mask(1, P), {P}, rng); });
+  double t_cont = median_s(reps, [&] { m.predict_actions(head_prompt, rynn::nn::causal_mask(1, Ph), {P}, rng); });
   rynn::nn::ActionDecodeSpec ds;
   ds.blocks = K;
   ds.dims = D;
-  ds.start_id = V - 2;
+  ds.start_id = act_start;
   ds.end_id = V - 1;
   double t_seq = median_s(reps, [&] {  // block by block, as a run trained with the causal mask acts
     rynn::nn::decode_actions(m.decoder, prompt, ds, rynn::nn::DecodeMode::Causal, true);
@@ -100,6 +107,8 @@ int run(const std::vector<std::string>& argv) {
   nlohmann::json j;
   j["params"] = params;
   j["prompt_tokens"] = P;
+  j["head_context"] = spec.head_context;
+  j["head_context_tokens"] = Ph;
   j["chunk"] = K;
   j["continuous_hz"] = K / t_cont;
   j["discrete_block_by_block_hz"] = K / t_seq;
@@ -119,7 +128,8 @@ int run(const std::vector<std::string>& argv) {
 RYNN_COMMAND("bench infer", "action frequency (Hz) of continuous / discrete chunks and world-model frame time",
              "usage: rynn bench infer --config CONFIG [key.sub=value ...] [--threads N] [--reps 3] [--seed 0]\n\n"
              "Builds the action-world model of CONFIG (docs/model.md; random weights) and times, on one prompt:\n"
-             "a continuous chunk (decoder over the prompt + Action Transformer), a discrete chunk decoded block by\n"
+             "a continuous chunk (decoder over the prompt + Action Transformer; with model.head_context: act_start the\n"
+             "first block's start token too), a discrete chunk decoded block by\n"
              "block (causal mask, as a run trained without the action mask acts) and with all K blocks in parallel\n"
              "(action mask; both with a KV cache), and one world-model frame (greedy\n"
              "image tokens for every camera + VQ-GAN decode). Hz = K actions / chunk time.\n"

@@ -50,6 +50,7 @@ int run(const std::vector<std::string>& argv) {
   j["tokens_per_vla_sample"] = vla;
   j["tokens_per_wm_sample"] = wm;
   j["tokens_per_image"] = image;
+  j["head_context"] = m.head_context;  // the act_start head reads one more token, no more weights
   j["seq_len"] = T;
   j["batch"] = B;
   j["train_memory_bytes"] = {{"weights", P * pb},

@@ -71,6 +71,7 @@ struct ModelSpec {
   int64_t grid = 0, image = 0, cams = 2, M = 2, K = 5, D = 7, S = 8, vla = 0, wm = 0, T = 0, B = 8;
   int64_t text = 24, wm_text = 16, pb = 4, ab = 4;
   bool state = true;
+  std::string head_context = "prefix";  // model.head_context: prefix | act_start (+ the first action start token)
   std::string vocab_source;  // where d.vocab came from (read_model_spec)
 };
 
@@ -129,6 +130,9 @@ inline ModelSpec read_model_spec(const std::string& file, const std::vector<std:
   std::string q = r.get<std::string>("model", "head_queries", "per_step");
   if (q != "per_scalar" && q != "per_step") rynn::throw_error(r.file, ": model.head_queries: per_scalar or per_step");
   h.query_per_scalar = q == "per_scalar";
+  m.head_context = r.get<std::string>("model", "head_context", "prefix");
+  if (m.head_context != "prefix" && m.head_context != "act_start")
+    rynn::throw_error(r.where("model", "head_context"), ": model.head_context: prefix or act_start, got '", m.head_context, "'");
   h.chunk = r.pos("sequence", "chunk", 5);
   h.action_dim = r.pos("model", "action_dim", 7);
   h.state_dim = r.get<bool>("model", "head_state", false) ? r.pos("model", "state_dim", 8) : 0;  // state_proj

@@ -145,3 +145,28 @@ TEST(Cli, BenchInferTakesOverrides) {
   EXPECT_EQ(j["chunk"], 2);
   EXPECT_EQ(j["wm_frame_tokens"], 2 * (4 + 4 * 5));  // two cameras now
 }
+
+// model.head_context: act_start gives the head one more context token (the first block's start); a value other
+// than prefix / act_start is one error naming the key.
+TEST(Cli, BenchInferReadsTheHeadContext) {
+  REQUIRE_RYNN();
+  const std::string cmd = std::string("bench infer --threads 1 --reps 1 --config ") + RYNN_SOURCE_DIR +
+                          "/tests/fixtures/nn/tiny_infer.yaml";
+  int rc = 0;
+  auto prefix = nlohmann::json::parse(run_rynn(cmd, &rc));
+  ASSERT_EQ(rc, 0);
+  EXPECT_EQ(prefix["head_context"], "prefix");
+  EXPECT_EQ(prefix["head_context_tokens"], prefix["prompt_tokens"]);
+  std::string out = run_rynn(cmd + " model.head_context=act_start", &rc);
+  ASSERT_EQ(rc, 0) << out;
+  auto start = nlohmann::json::parse(out);
+  EXPECT_EQ(start["head_context"], "act_start");
+  EXPECT_EQ(start["head_context_tokens"].get<int64_t>(), start["prompt_tokens"].get<int64_t>() + 1);
+  EXPECT_GT(start["continuous_hz"].get<double>(), 0.0);
+  out = run_rynn(std::string("model info ") + RYNN_SOURCE_DIR + "/tests/fixtures/nn/tiny_infer.yaml model.head_context=act_start", &rc);
+  ASSERT_EQ(rc, 0) << out;
+  EXPECT_EQ(nlohmann::json::parse(out)["head_context"], "act_start");
+  out = run_rynn(cmd + " model.head_context=suffix", &rc, true);
+  EXPECT_NE(rc, 0);
+  EXPECT_NE(out.find("model.head_context"), std::string::npos) << out;
+}
