@@ -131,7 +131,8 @@ inline ModelSpec read_model_spec(const std::string& file, const std::vector<std:
   if (q != "per_scalar" && q != "per_step") rynn::throw_error(r.file, ": model.head_queries: per_scalar or per_step");
   h.query_per_scalar = q == "per_scalar";
   m.head_context = r.get<std::string>("model", "head_context", "prefix");
-  if (m.head_context != "prefix" && m.head_context != "act_start")
+  const auto& contexts = rynn::train::ModelConfig::kHeadContexts;  // the choices rynn train accepts
+  if (std::find(contexts.begin(), contexts.end(), m.head_context) == contexts.end())
     rynn::throw_error(r.where("model", "head_context"), ": model.head_context: prefix or act_start, got '", m.head_context, "'");
   h.chunk = r.pos("sequence", "chunk", 5);
   h.action_dim = r.pos("model", "action_dim", 7);

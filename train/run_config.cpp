@@ -84,7 +84,7 @@ void ModelConfig::visit(ConfigVisitor& v) {
   v.field("head_text", head_text,
           "the Action Transformer's queries also get the instruction: the mean of the decoder states over the "
           "prompt's text tokens, projected and added to every query (not in the paper)");
-  v.choice("head_context", head_context, {"prefix", "act_start"},
+  v.choice("head_context", head_context, kHeadContexts,
            "what the Action Transformer reads: the decoder states of the prefix (text, state, images; the "
            "reference), or those and the first action block's start token, whose state the discrete CE trains to "
            "predict the first action token (not in the paper)");

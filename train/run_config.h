@@ -81,6 +81,7 @@ struct ModelConfig {
   bool head_state = false;                // the Action Transformer also gets the normalised state (not in the paper)
   bool head_text = false;                 // ... and the pooled instruction, added to its queries (not in the paper)
   std::string head_context = "prefix";    // prefix (reference) | act_start: + the first action block's start token
+  static inline const std::vector<std::string> kHeadContexts = {"prefix", "act_start"};  // its choices
   double dropout = 0.0;
   void visit(ConfigVisitor& v);
 };

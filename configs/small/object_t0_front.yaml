@@ -4,7 +4,7 @@
 # object_d120 (configs/sweeps/suites_t0.yaml, ~0.85 passes), which under-fitted. Tests whether passes are what Object
 # lacks (docs/RESULTS.md, Table (1)).
 # The front camera alone matched front + wrist on Spatial task 0 (configs/sweeps/task0.yaml, no_wrist_state).
-#   rynn train configs/small/object_t0_front.yaml        # about 60 min at one thread beside other runs
+#   rynn train configs/small/object_t0_front.yaml        # 108 min at one thread beside three other jobs (2026-12-21)
 #   rynn eval runs/object_t0_front --trials 20
 base: spatial_continuous.yaml
 name: object_t0_front
