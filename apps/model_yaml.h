@@ -55,6 +55,13 @@ struct Reader {
       rynn::throw_error(where(section, key), ": ", section, ".", key, ": wrong type");
     }
   }
+  // model.<key> must be one of `choices`; the error names the file (line) and lists them.
+  void check_choice(const char* key, const std::string& v, const std::vector<std::string>& choices) const {
+    if (std::find(choices.begin(), choices.end(), v) != choices.end()) return;
+    std::string list;
+    for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
+    rynn::throw_error(where("model", key), ": model.", key, ": one of ", list, ", got '", v, "'");
+  }
   int64_t pos(const char* section, const char* key, int64_t def) const {
     int64_t v = get<int64_t>(section, key, def);
     if (v <= 0) rynn::throw_error(where(section, key), ": ", section, ".", key, ": must be > 0, got ", v);
@@ -127,13 +134,12 @@ inline ModelSpec read_model_spec(const std::string& file, const std::vector<std:
   h.ffn = r.pos("model", "head_ffn", 512);
   h.mlp_hidden = r.pos("model", "head_mlp_hidden", h.d_head);
   h.mlp_blocks = r.get<int64_t>("model", "head_mlp_blocks", 2);
+  // The choices are rynn train's own lists (train::ModelConfig), so model info / bench infer accept the same.
   std::string q = r.get<std::string>("model", "head_queries", "per_step");
-  if (q != "per_scalar" && q != "per_step") rynn::throw_error(r.file, ": model.head_queries: per_scalar or per_step");
+  r.check_choice("head_queries", q, rynn::train::ModelConfig::kHeadQueries);
   h.query_per_scalar = q == "per_scalar";
   m.head_context = r.get<std::string>("model", "head_context", "prefix");
-  const auto& contexts = rynn::train::ModelConfig::kHeadContexts;  // the choices rynn train accepts
-  if (std::find(contexts.begin(), contexts.end(), m.head_context) == contexts.end())
-    rynn::throw_error(r.where("model", "head_context"), ": model.head_context: prefix or act_start, got '", m.head_context, "'");
+  r.check_choice("head_context", m.head_context, rynn::train::ModelConfig::kHeadContexts);
   h.chunk = r.pos("sequence", "chunk", 5);
   h.action_dim = r.pos("model", "action_dim", 7);
   h.state_dim = r.get<bool>("model", "head_state", false) ? r.pos("model", "state_dim", 8) : 0;  // state_proj

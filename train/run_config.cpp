@@ -73,7 +73,7 @@ void ModelConfig::visit(ConfigVisitor& v) {
   v.field("head_heads", head_heads, "Action Transformer heads", at_least(1));
   v.field("head_ffn", head_ffn, "Action Transformer FFN size", at_least(1));
   v.field("head_dropout", head_dropout, "Action Transformer dropout", unit_interval());
-  v.choice("head_queries", head_queries, {"per_step", "per_scalar"}, "learnable queries: one per chunk step or per scalar");
+  v.choice("head_queries", head_queries, kHeadQueries, "learnable queries: one per chunk step or per scalar");
   v.choice("embed_init", embed_init, {"random", "structured"},
            "initial token embeddings: random, or structured (image codes from the VQ codebook, state/action bins "
            "from smooth features of the bin value; train/embed_init.h)");

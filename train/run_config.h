@@ -77,6 +77,7 @@ struct ModelConfig {
   int64_t head_ffn = 512;
   double head_dropout = 0.1;
   std::string head_queries = "per_step";  // per_step (ACT) | per_scalar (reference)
+  static inline const std::vector<std::string> kHeadQueries = {"per_step", "per_scalar"};  // its choices
   std::string embed_init = "random";      // random | structured (train/embed_init.h: codebook / bin features)
   bool head_state = false;                // the Action Transformer also gets the normalised state (not in the paper)
   bool head_text = false;                 // ... and the pooled instruction, added to its queries (not in the paper)

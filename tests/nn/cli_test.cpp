@@ -169,4 +169,7 @@ TEST(Cli, BenchInferReadsTheHeadContext) {
   out = run_rynn(cmd + " model.head_context=suffix", &rc, true);
   EXPECT_NE(rc, 0);
   EXPECT_NE(out.find("model.head_context"), std::string::npos) << out;
+  out = run_rynn(cmd + " model.head_queries=per_token", &rc, true);  // the list of rynn train's choices
+  EXPECT_NE(rc, 0);
+  EXPECT_NE(out.find("model.head_queries: one of per_step, per_scalar, got 'per_token'"), std::string::npos) << out;
 }
