@@ -5,8 +5,8 @@
 # 144 codes a frame (160 tokens with row ends and markers, 76 at 64 px): 240 tokens a VLA sample (156), 346 a
 # world-model one (178); `rynn model info configs/small/object_t0_96.yaml`. 1.18 steps/s at one thread alone.
 #   rynn tokenizer train configs/small/vq96.yaml     # once
-#   rynn train configs/small/object_t0_96.yaml
-#   rynn eval runs/object_t0_96 --trials 20
+#   rynn train configs/small/object_t0_96.yaml     # 71 min at one thread (25 min of it beside a CI run)
+#   rynn eval runs/object_t0_96 --trials 20        # 1/20 (docs/RESULTS.md, "Object at 96x96")
 base: object_t0_front.yaml
 name: object_t0_96
 data:
