@@ -157,6 +157,12 @@ inline ModelSpec read_model_spec(const std::string& file, const std::vector<std:
   if (grid != v.grid())
     rynn::throw_error(r.file, ": vq.grid ", grid, " disagrees with data.image_size / 2^(len(vq.channel_mult)-1) = ", v.grid());
 
+  // model.image_pos: learned_2d adds two (grid, d) tables (their ids are set by rynn train from the run's vocabulary;
+  // here they only count as parameters).
+  const std::string image_pos = r.get<std::string>("model", "image_pos", "none");
+  r.check_choice("image_pos", image_pos, rynn::train::ModelConfig::kImagePos);
+  if (image_pos == "learned_2d") d.image_pos.max_grid = grid;
+
   // Tokens per sample (reference layout): image [start, H, W, rows x (codes + newline), end],
   // state [start, S values, end], action [start, D values, end], one BOS.
   const bool row_breaks = r.get<bool>("sequence", "row_breaks", true), wrist = r.get<bool>("sequence", "wrist", true),

@@ -15,7 +15,7 @@ int64_t DecoderConfig::num_parameters() const {
   int64_t attn = 4 * d_model * hdim + (qk_norm ? 4 * hdim : 0);
   int64_t mlp = 3 * d_model * ffn;
   int64_t layer = attn + mlp + 2 * d_model;
-  return vocab * d_model * 2 + layers * layer + d_model;
+  return vocab * d_model * 2 + layers * layer + d_model + 2 * image_pos.max_grid * d_model;
 }
 
 DecoderLayer::DecoderLayer(const DecoderConfig& c, Rng& rng)
@@ -40,6 +40,10 @@ Tensor DecoderLayer::forward(const Tensor& x, const Tensor& positions, const Ten
 
 DecoderBody::DecoderBody(const DecoderConfig& c, Rng& rng) : embed_tokens(c.vocab, c.d_model, rng, c.init_std), norm(c.d_model, c.rms_eps) {
   register_module("embed_tokens", embed_tokens);
+  if (c.image_pos.enabled()) {
+    image_pos = std::make_unique<ImagePosition>(c.image_pos, c.d_model, rng, c.init_std);
+    register_module("image_pos", *image_pos);
+  }
   for (int64_t i = 0; i < c.layers; ++i) {
     layers.push_back(std::make_unique<DecoderLayer>(c, rng));
     register_module("layers." + std::to_string(i), *layers.back());
@@ -56,8 +60,9 @@ Decoder::Decoder(const DecoderConfig& c, Rng& rng)
 }
 
 DecoderOutput Decoder::run(const Tensor& ids, const Tensor& mask, const Tensor& positions, KVCache* cache,
-                           bool want_logits, Rng* drop_rng) const {
+                           std::vector<ImageScan>& scan, bool want_logits, Rng* drop_rng) const {
   Tensor x = model.embed_tokens.forward(ids);  // (B, T, d)
+  if (model.image_pos) x = add(x, model.image_pos->forward(ids, scan));
   for (size_t i = 0; i < model.layers.size(); ++i)
     x = model.layers[i]->forward(x, positions, mask, cache ? &cache->layers[i] : nullptr, drop_rng);
   DecoderOutput out;
@@ -75,7 +80,8 @@ DecoderOutput Decoder::forward(const Tensor& ids, const Tensor& mask, const Tens
       << "decoder: mask must be u8 (B, T, T) = " << to_string({B, T, T}) << ", got " << to_string(mask.shape());
   Tensor pos = positions.defined() ? positions : default_positions(B, T);
   if (pos.dim() == 1) pos = contiguous(expand(reshape(pos, {1, T}), {B, T}));
-  return run(ids, mask, pos, nullptr, logits, drop_rng);
+  std::vector<ImageScan> scan;  // a full sequence starts outside any image block
+  return run(ids, mask, pos, nullptr, scan, logits, drop_rng);
 }
 
 DecoderOutput Decoder::forward_cached(const Tensor& ids, const Tensor& positions, const Tensor& blocks,
@@ -87,7 +93,7 @@ DecoderOutput Decoder::forward_cached(const Tensor& ids, const Tensor& positions
   Tensor kpos = cache.length() ? concat({cache.positions, positions}, 1) : positions.contiguous();
   Tensor kblk = cache.length() ? concat({cache.blocks, blocks}, 1) : blocks.contiguous();
   Tensor mask = rule_mask(positions, blocks, kpos, kblk);
-  DecoderOutput out = run(ids, mask, positions.contiguous(), &cache, true, nullptr);
+  DecoderOutput out = run(ids, mask, positions.contiguous(), &cache, cache.image_scan, true, nullptr);
   cache.positions = kpos;
   cache.blocks = kblk;
   return out;

@@ -8,6 +8,7 @@
 //   model.layers.{i}.post_attention_layernorm.weight (d)
 //   model.layers.{i}.mlp.{gate,up,down}_proj.weight        (ffn, d) / (d, ffn)
 //   model.norm.weight (d), lm_head.weight (V, d)
+//   model.image_pos.{row,col}.weight (max_grid, d)        only with cfg.image_pos enabled (not in HF Chameleon)
 // Block: x += o_proj(attn(input_layernorm(x))); x += mlp(post_attention_layernorm(x)).
 // With cfg.dropout > 0, in training mode and given a dropout Rng, both residual branches go through dropout
 // before the add (x += dropout(...)); otherwise the block is exactly the one above.
@@ -41,6 +42,7 @@ class DecoderBody : public Module {
  public:
   DecoderBody(const DecoderConfig& cfg, Rng& rng);
   Embedding embed_tokens;
+  std::unique_ptr<ImagePosition> image_pos;  // null unless cfg.image_pos is enabled
   std::vector<std::unique_ptr<DecoderLayer>> layers;
   RMSNorm norm;
 };
@@ -66,8 +68,9 @@ class Decoder : public Module {
   const DecoderConfig& config() const { return cfg_; }
 
  private:
+  // scan: the image-position count of each batch row (nn/image_position.h), continued and updated.
   DecoderOutput run(const Tensor& ids, const Tensor& mask, const Tensor& positions, KVCache* cache,
-                    bool logits, Rng* drop_rng) const;
+                    std::vector<ImageScan>& scan, bool logits, Rng* drop_rng) const;
   DecoderConfig cfg_;
 
  public:

@@ -2,6 +2,8 @@
 // Chameleon-style decoder dimensions (HF ChameleonConfig names in comments). Defaults: Chameleon-7B.
 #include <cstdint>
 
+#include "nn/image_position.h"
+
 namespace rynn::nn {
 
 struct DecoderConfig {
@@ -18,8 +20,9 @@ struct DecoderConfig {
   float init_std = 0.02f;   // initializer_range
   float dropout = 0.0f;     // residual dropout on the attention and MLP outputs, training mode with a dropout Rng only
                             // (rynn's; HF Chameleon has none there)
+  ImagePositionConfig image_pos;  // learned 2-D place of image codes (nn/image_position.h); off by default
   int64_t hd() const { return head_dim > 0 ? head_dim : d_model / heads; }
-  // Parameter count without allocating (embedding + layers + norm + lm_head).
+  // Parameter count without allocating (embedding + layers + norm + lm_head [+ image_pos]).
   int64_t num_parameters() const;
 };
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/tensor.h"
+#include "nn/image_position.h"
 
 namespace rynn::nn {
 
@@ -15,6 +16,7 @@ struct KVCache {
   std::vector<Layer> layers;
   Tensor positions;  // I64 (B, Tc)
   Tensor blocks;     // I64 (B, Tc)
+  std::vector<ImageScan> image_scan;  // per batch row, with DecoderConfig::image_pos enabled
   int64_t length() const { return positions.defined() ? positions.size(1) : 0; }
   void clear() { *this = KVCache(); }
 };

@@ -77,6 +77,9 @@ void ModelConfig::visit(ConfigVisitor& v) {
   v.choice("embed_init", embed_init, {"random", "structured"},
            "initial token embeddings: random, or structured (image codes from the VQ codebook, state/action bins "
            "from smooth features of the bin value; train/embed_init.h)");
+  v.choice("image_pos", image_pos, kImagePos,
+           "where an image code sits: none (RoPE sequence positions only, as Chameleon), or learned_2d (a learned "
+           "row and a learned column vector added to each image code's embedding; not in the paper)");
   v.field("dropout", dropout, "decoder residual dropout (attention and MLP outputs, training only)", unit_interval());
   v.field("head_state", head_state,
           "the Action Transformer also gets the normalised robot state as one context token (not in the paper; "

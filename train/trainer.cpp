@@ -36,6 +36,15 @@ nn::ActionWorldModelConfig model_config(const RunConfig& cfg, const tok::Vocab& 
   m.decoder.heads = cfg.model.heads;
   m.decoder.ffn = cfg.model.ffn;
   m.decoder.dropout = (float)cfg.model.dropout;
+  if (cfg.model.image_pos == "learned_2d") {
+    nn::ImagePositionConfig& ip = m.decoder.image_pos;
+    ip.max_grid = cfg.vq.grid;
+    ip.img_start = vocab.special(tok::Special::kImgStart);
+    ip.img_end = vocab.special(tok::Special::kImgEnd);
+    ip.row_break = vocab.special(tok::Special::kRowBreak);
+    ip.code_lo = vocab.range(tok::RangeKind::kImageCode).begin;
+    ip.code_hi = vocab.range(tok::RangeKind::kImageCode).end;
+  }
   m.head.d_model = cfg.model.d_model;
   m.head.d_head = cfg.model.head_d;
   m.head.layers = cfg.model.head_layers;
@@ -66,6 +75,7 @@ namespace {
 
 bool no_decay(const std::string& name, const Tensor& p) {
   return p.dim() < 2 || name.find("norm") != std::string::npos || name.find("embed_tokens") != std::string::npos ||
+         name.find("image_pos") != std::string::npos ||
          name.find("queries") != std::string::npos;
 }
 

@@ -186,6 +186,26 @@ TEST(RunConfigDefaults, HeadContextSetsTheActionStartId) {
       << load_error(f, {"model.head_context=actions"});
 }
 
+// model.image_pos: learned_2d gives the decoder the vocabulary's block markers and code range, and the table the
+// run's code grid (vq.grid); the default (Chameleon) none leaves it off.
+TEST(RunConfigDefaults, ImagePosSetsTheVocabularyIdsAndTheGrid) {
+  const std::string f = config_file("image_pos", "name: r\n");
+  tok::VocabConfig vc;
+  vc.text_size = 40;
+  vc.codebook_size = 16;
+  tok::Vocab vocab(vc);
+  EXPECT_FALSE(model_config(rynn::train::load_run_config(f), vocab, 7, 8).decoder.image_pos.enabled());
+  const auto ip = model_config(rynn::train::load_run_config(f, {"model.image_pos=learned_2d"}), vocab, 7, 8).decoder.image_pos;
+  EXPECT_EQ(ip.max_grid, 8);  // 64 px, vq.grid 8
+  EXPECT_EQ(ip.img_start, vocab.special(tok::Special::kImgStart));
+  EXPECT_EQ(ip.img_end, vocab.special(tok::Special::kImgEnd));
+  EXPECT_EQ(ip.row_break, vocab.special(tok::Special::kRowBreak));
+  EXPECT_EQ(ip.code_lo, vocab.image_code(0));
+  EXPECT_EQ(ip.code_hi, vocab.image_code(15) + 1);
+  EXPECT_NE(load_error(f, {"model.image_pos=2d"}).find("model.image_pos"), std::string::npos)
+      << load_error(f, {"model.image_pos=2d"});
+}
+
 // eval.seed would seed nothing (the evaluation is deterministic), so a value other than 0 is refused, not ignored.
 TEST(RunConfigDefaults, EvalSeedOtherThanZeroIsAnError) {
   const std::string f = config_file("eval_seed", "name: r\neval:\n  seed: 0\n");
