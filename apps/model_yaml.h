@@ -157,8 +157,8 @@ inline ModelSpec read_model_spec(const std::string& file, const std::vector<std:
   if (grid != v.grid())
     rynn::throw_error(r.file, ": vq.grid ", grid, " disagrees with data.image_size / 2^(len(vq.channel_mult)-1) = ", v.grid());
 
-  // model.image_pos: learned_2d adds two (grid, d) tables (their ids are set by rynn train from the run's vocabulary;
-  // here they only count as parameters).
+  // model.image_pos: learned_2d adds two (grid, d) tables. Their block-marker ids come from a run's vocabulary
+  // (train::model_config); here they stay -1, so `bench infer` times the scan and the two lookups but adds zeros.
   const std::string image_pos = r.get<std::string>("model", "image_pos", "none");
   r.check_choice("image_pos", image_pos, rynn::train::ModelConfig::kImagePos);
   if (image_pos == "learned_2d") d.image_pos.max_grid = grid;
