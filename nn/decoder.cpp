@@ -41,7 +41,10 @@ Tensor DecoderLayer::forward(const Tensor& x, const Tensor& positions, const Ten
 DecoderBody::DecoderBody(const DecoderConfig& c, Rng& rng) : embed_tokens(c.vocab, c.d_model, rng, c.init_std), norm(c.d_model, c.rms_eps) {
   register_module("embed_tokens", embed_tokens);
   if (c.image_pos.enabled()) {
-    image_pos = std::make_unique<ImagePosition>(c.image_pos, c.d_model, rng, c.init_std);
+    // Its own stream, seeded from a copy of rng: every other weight starts as in a model without it.
+    Rng ahead = rng;
+    Rng own(ahead.next_u64() ^ 0x1a6e'9051'7105ull);
+    image_pos = std::make_unique<ImagePosition>(c.image_pos, c.d_model, own, c.init_std);
     register_module("image_pos", *image_pos);
   }
   for (int64_t i = 0; i < c.layers; ++i) {

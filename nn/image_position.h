@@ -10,7 +10,8 @@
 //   tokens) gets nothing added. The count runs on across decoding steps through ImageScan (one per batch row,
 //   kept in the KV cache), so cached generation adds the same vectors as a full forward.
 // Parameters (only when enabled): model.image_pos.row.weight (max_grid, d), model.image_pos.col.weight
-// (max_grid, d), N(0, init_std).
+// (max_grid, d), N(0, init_std), drawn from a stream of their own (nn/decoder.cpp), so that a model with them
+// starts every other weight where the same seed without them does.
 #include <cstdint>
 #include <vector>
 

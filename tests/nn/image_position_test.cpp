@@ -131,14 +131,18 @@ TEST(ImagePosition, DecoderParametersAndCachedStepsEqualTheFullForward) {
     parts.push_back(m.forward_cached(slice(ids, 1, s, e).contiguous(), slice(pos, 1, s, e).contiguous(),
                                      slice(blk, 1, s, e).contiguous(), cache).logits);
   EXPECT_LT(max_diff(full, concat(parts, 1)), 1e-4);
-  // The places matter: the same decoder without them (its other weights equal) gives other logits.
+  // The same seed without the places starts every other weight the same (the tables draw from their own
+  // stream), so the two differ only by the places, and those matter.
   DecoderConfig plain = tiny_with_places();
   plain.image_pos = ImagePositionConfig{};
   Rng rng2(9);
   Decoder p(plain, rng2);
-  for (const auto& [name, w] : p.named_parameters())
-    for (const auto& [n2, w2] : m.named_parameters())
-      if (name == n2) std::copy(w2.data(), w2.data() + w2.numel(), const_cast<Tensor&>(w).data());
+  const auto with_places = m.state_dict();
+  for (const auto& [name, w] : p.named_parameters()) {
+    ASSERT_TRUE(with_places.count(name)) << name;
+    EXPECT_EQ(w.to_vector(), with_places.at(name).to_vector()) << name;
+  }
+  EXPECT_EQ(with_places.size(), p.named_parameters().size() + 2);
   Tensor without = p.forward(ids, causal_mask(1, T), pos).logits;
   EXPECT_GT(max_diff(full, without), 1e-3);
   // ... but only from the first image code on: the text token's logits are the same.
