@@ -122,7 +122,7 @@ int run(const std::vector<std::string>& argv) {
         // The floor a policy must beat: the training episodes' median trajectory, blind to every observation.
         auto mt = train::median_trajectory_error(episodes(), run.train_episodes, ids, *run.tok.action_bins,
                                                  train::open_loop_options(run, ol_stride, ol_until, levels));
-        ol[name]["median_trajectory"] = {{"l1", mt.l1}, {"l1_first", mt.l1_first}};
+        ol[name]["median_trajectory"] = {{"l1", mt.l1}, {"l1_first", mt.l1_first}, {"l1_per_dim", mt.l1_per_dim}};
       }
     }
     if (!ol.empty()) {

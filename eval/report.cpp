@@ -260,7 +260,8 @@ std::string report_markdown(const EvalReport& r) {
   }
   if (r.meta.contains("open_loop") && r.meta["open_loop"].is_object() && !r.meta["open_loop"].empty()) {
     // Written by rynn eval (train::open_loop_json):
-    // {"val"|"train": {stride, chunks, l1, l1_first, l1_per_dim, gripper_agree, median_trajectory: {l1, l1_first}}}.
+    // {"val"|"train": {stride, chunks, l1, l1_first, l1_per_dim, gripper_agree,
+    //                  median_trajectory: {l1, l1_first, l1_per_dim}}}; each split's floor gets a row of its own.
     // Every split is compared at the same stride.
     const int64_t stride = r.meta["open_loop"].begin()->value("stride", (int64_t)0);
     md << "## Open-loop actions\n\nThe predicted chunk from recorded observations against the recorded chunk, "
@@ -268,13 +269,22 @@ std::string report_markdown(const EvalReport& r) {
        << "training episodes, blind to every observation, is the floor a policy must beat.\n\n"
        << "| episodes | chunks | L1 (all) | L1 (first action) | L1 per dim | gripper agrees | median trajectory L1 |\n"
        << "|---|---|---|---|---|---|---|\n";
+    auto dims = [&](const nlohmann::json& v) {
+      std::string s;
+      for (const auto& d : v.value("l1_per_dim", nlohmann::json::array())) s += (s.empty() ? "" : " ") + num(d.get<double>(), "%.3f");
+      return s;
+    };
     for (auto& [name, v] : r.meta["open_loop"].items()) {
-      std::string dims;
-      for (const auto& d : v.value("l1_per_dim", nlohmann::json::array())) dims += (dims.empty() ? "" : " ") + num(d.get<double>(), "%.3f");
       md << "| " << name << " | " << v.value("chunks", 0) << " | " << num(v.value("l1", 0.0), "%.4f") << " | "
-         << num(v.value("l1_first", 0.0), "%.4f") << " | " << dims << " | " << num(100 * v.value("gripper_agree", 0.0), "%.1f")
+         << num(v.value("l1_first", 0.0), "%.4f") << " | " << dims(v) << " | " << num(100 * v.value("gripper_agree", 0.0), "%.1f")
          << "% | " << (v.contains("median_trajectory") ? num(v["median_trajectory"].value("l1", 0.0), "%.4f") : std::string("-")) << " |\n";
     }
+    for (auto& [name, v] : r.meta["open_loop"].items())
+      if (v.contains("median_trajectory")) {
+        const auto& m = v["median_trajectory"];
+        md << "| " << name << ", median trajectory | " << v.value("chunks", 0) << " | " << num(m.value("l1", 0.0), "%.4f")
+           << " | " << num(m.value("l1_first", 0.0), "%.4f") << " | " << dims(m) << " | | |\n";
+      }
     md << "\n";
   }
   if (!r.meta.empty()) md << "## Run\n\n```json\n" << r.meta.dump(2) << "\n```\n";

@@ -124,6 +124,12 @@ TEST(EvalCli, ReportHasTheOpenLoopActionErrorOfHeldOutAndTrainingEpisodes) {
     EXPECT_GT(floor, 0.0) << split;
     EXPECT_LE(floor, 2.0) << split;
     EXPECT_NE(floor, s.at("l1").get<double>()) << split;
+    // ... and per dimension, whose mean it is.
+    const auto& floor_dims = s.at("median_trajectory").at("l1_per_dim");
+    ASSERT_EQ(floor_dims.size(), 7u) << split;
+    double floor_mean = 0;
+    for (const auto& d : floor_dims) floor_mean += d.get<double>() / 7;
+    EXPECT_NEAR(floor_mean, floor, 1e-9) << split;
     for (const auto& e : s.at("episodes")) {
       EXPECT_EQ(std::count(seen.begin(), seen.end(), e.get<int64_t>()), 0) << "episode " << e << " in both splits";
       seen.push_back(e.get<int64_t>());
