@@ -29,7 +29,7 @@ void image_code_places(const Tensor& ids, const ImagePositionConfig& cfg, std::v
         s.col = 0;
       } else if (s.inside && id >= cfg.code_lo && id < cfg.code_hi) {
         if (s.row >= cfg.max_grid || s.col >= cfg.max_grid)
-          throw_error("image_pos: the image code at row ", b, ", token ", t, " sits at (", s.row, ", ", s.col,
+          throw_error("image_pos: the image code at batch row ", b, ", token ", t, " sits at (", s.row, ", ", s.col,
                       "), outside the ", cfg.max_grid, "x", cfg.max_grid, " table (model.image_pos)");
         rows[b * T + t] = s.row;
         cols[b * T + t] = s.col++;

@@ -147,6 +147,9 @@ void RunConfig::validate(const std::string& where) const {
     throw_error(where, ": eval.seed: ", eval.seed, " has no effect, so only 0 is accepted: the evaluation draws no random "
                 "numbers (trial i starts from the task's fixed initial state i, decoding is greedy); to evaluate on "
                 "other states use more eval.trials (up to 50)");
+  if (model.image_pos == "learned_2d" && !sequence.row_breaks)
+    throw_error(where, ": model.image_pos: learned_2d counts an image code's row from the row breaks, so it needs "
+                "sequence.row_breaks: true");
   if (data.image_size % vq.grid != 0)
     throw_error(where, ": vq.grid ", vq.grid, " must divide data.image_size ", data.image_size);
   int64_t down = data.image_size / vq.grid, levels = 1;

@@ -204,6 +204,12 @@ TEST(RunConfigDefaults, ImagePosSetsTheVocabularyIdsAndTheGrid) {
   EXPECT_EQ(ip.code_hi, vocab.image_code(15) + 1);
   EXPECT_NE(load_error(f, {"model.image_pos=2d"}).find("model.image_pos"), std::string::npos)
       << load_error(f, {"model.image_pos=2d"});
+  // Without row breaks the rows cannot be counted: refused when the config is read, not at the first step.
+  EXPECT_NE(load_error(f, {"model.image_pos=learned_2d", "sequence.row_breaks=false"})
+                .find("model.image_pos: learned_2d counts an image code's row from the row breaks"),
+            std::string::npos)
+      << load_error(f, {"model.image_pos=learned_2d", "sequence.row_breaks=false"});
+  EXPECT_EQ(load_error(f, {"sequence.row_breaks=false"}), "(no error)");
 }
 
 // eval.seed would seed nothing (the evaluation is deterministic), so a value other than 0 is refused, not ignored.
