@@ -45,7 +45,6 @@ class ImagePosition : public Module {
   ImagePosition(const ImagePositionConfig& cfg, int64_t d_model, Rng& rng, float init_std);
   // (B, T, d): row.weight[r] + col.weight[c] at image codes, 0 elsewhere; ids (B, T) I64; scan as above.
   Tensor forward(const Tensor& ids, std::vector<ImageScan>& scan) const;
-  const ImagePositionConfig& config() const { return cfg_; }
 
  private:
   ImagePositionConfig cfg_;
