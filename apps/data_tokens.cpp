@@ -111,22 +111,18 @@ int run(const std::vector<std::string>& argv) {
   const std::string config = a.positional()[0];
   const std::string kind = a.get("--kind", "vla");
   if (kind != "vla" && kind != "wm") rynn::throw_error("rynn data tokens: --kind must be vla or wm, got '", kind, "'");
-  const long E = a.get_int("--episode", -1), t = a.get_int("--t", -1);
   if (!a.has("--episode")) rynn::throw_error("rynn data tokens: missing --episode E (see --help)");
+  const bool all = a.get("--episode", "") == "all";
+  const long E0 = all ? 0 : a.get_int("--episode", -1), t = a.get_int("--t", -1);
   if (!a.has("--t")) rynn::throw_error("rynn data tokens: missing --t T (see --help)");
   std::vector<std::string> overrides(a.positional().begin() + 1, a.positional().end());
   auto cfg = rynn::train::load_run_config(config, overrides);
 
   rynn::train::ensure_dataset(cfg.data, config);
   auto eps = rynn::train::load_episodes(cfg.data);
-  if (E < 0 || E >= (long)eps.size())
-    rynn::throw_error(cfg.data.path, ": --episode ", E, " out of range: the data has ", eps.size(), " episodes (0..",
+  if (E0 < 0 || E0 >= (long)eps.size())
+    rynn::throw_error(cfg.data.path, ": --episode ", E0, " out of range: the data has ", eps.size(), " episodes (0..",
                       eps.size() - 1, ")");
-  const rynn::data::Episode& ep = eps[E];
-  const long last_t = kind == "vla" ? ep.length - 1 : ep.length - 2;  // WM needs frame t+1
-  if (t < 0 || t > last_t)
-    rynn::throw_error(cfg.data.path, ": episode ", E, ": --t ", t, " out of range for a ", kind, " sample: the episode has ",
-                      ep.length, " frames, t must be in 0..", last_t);
 
   // Tokenizers as the run has them (when it exists), else built from the training split as `rynn train` does.
   auto split = rynn::data::split_episodes((int64_t)eps.size(), (uint64_t)cfg.data.split_seed, cfg.data.val_fraction);
@@ -139,103 +135,117 @@ int run(const std::vector<std::string>& argv) {
   rynn::train::TokenizerSet tok = from_run ? rynn::train::TokenizerSet::load(cfg, run_tok.string(), image)
                                            : rynn::train::TokenizerSet::build(cfg, train_eps, image);
 
-  // The same inputs the sampler builds (data/sampler.cpp), encoding only the frames this sample uses.
-  const size_t frame_px = (size_t)ep.height * ep.width * 3;
-  const bool wrist = cfg.sequence.wrist && !ep.wrist.empty();
-  auto frame = [&](long f) {
-    rynn::tok::Frame fr;
-    fr.front = tok.image->encode({ep.front.data() + f * frame_px, ep.height, ep.width, 3});
-    if (wrist) fr.wrist = tok.image->encode({ep.wrist.data() + f * frame_px, ep.height, ep.width, 3});
-    return fr;
-  };
-  const size_t D = (size_t)ep.action_dim;
-  Sample s;
-  if (kind == "vla") {
-    rynn::tok::VlaInput in;
-    in.prompt = tok.prompt_ids(ep.instruction);
-    if (ep.state_dim > 0) in.state.assign(ep.state.begin() + t * ep.state_dim, ep.state.begin() + (t + 1) * ep.state_dim);
-    for (long f = std::max(0L, t - (long)cfg.sequence.history + 1); f <= t; ++f) in.frames.push_back(frame(f));
-    for (long k = 0; k < cfg.sequence.chunk; ++k) {
-      long tk = std::min<long>(t + k, ep.length - 1);  // the last action repeated past the end
-      in.actions.insert(in.actions.end(), ep.actions.begin() + tk * D, ep.actions.begin() + (tk + 1) * D);
+  for (long E = E0; E < (all ? (long)eps.size() : E0 + 1); ++E) {
+    const rynn::data::Episode& ep = eps[E];
+    const long last_t = kind == "vla" ? ep.length - 1 : ep.length - 2;  // WM needs frame t+1
+    if (t < 0 || t > last_t)
+      rynn::throw_error(cfg.data.path, ": episode ", E, ": --t ", t, " out of range for a ", kind,
+                        " sample: the episode has ", ep.length, " frames, t must be in 0..", last_t);
+    // The same inputs the sampler builds (data/sampler.cpp), encoding only the frames this sample uses.
+    const size_t frame_px = (size_t)ep.height * ep.width * 3;
+    const bool wrist = cfg.sequence.wrist && !ep.wrist.empty();
+    auto frame = [&](long f) {
+      rynn::tok::Frame fr;
+      fr.front = tok.image->encode({ep.front.data() + f * frame_px, ep.height, ep.width, 3});
+      if (wrist) fr.wrist = tok.image->encode({ep.wrist.data() + f * frame_px, ep.height, ep.width, 3});
+      return fr;
+    };
+    const size_t D = (size_t)ep.action_dim;
+    Sample s;
+    if (kind == "vla") {
+      rynn::tok::VlaInput in;
+      in.prompt = tok.prompt_ids(ep.instruction);
+      if (ep.state_dim > 0)
+        in.state.assign(ep.state.begin() + t * ep.state_dim, ep.state.begin() + (t + 1) * ep.state_dim);
+      for (long f = std::max(0L, t - (long)cfg.sequence.history + 1); f <= t; ++f) in.frames.push_back(frame(f));
+      for (long k = 0; k < cfg.sequence.chunk; ++k) {
+        long tk = std::min<long>(t + k, ep.length - 1);  // the last action repeated past the end
+        in.actions.insert(in.actions.end(), ep.actions.begin() + tk * D, ep.actions.begin() + (tk + 1) * D);
+      }
+      s = tok.builder->build_vla(in);
+    } else {
+      rynn::tok::WmInput in;
+      in.prompt = tok.wm_prompt;
+      in.current = frame(t);
+      in.next = frame(t + 1);
+      in.action.assign(ep.actions.begin() + t * D, ep.actions.begin() + (t + 1) * D);
+      s = tok.builder->build_wm(in);
     }
-    s = tok.builder->build_vla(in);
-  } else {
-    rynn::tok::WmInput in;
-    in.prompt = tok.wm_prompt;
-    in.current = frame(t);
-    in.next = frame(t + 1);
-    in.action.assign(ep.actions.begin() + t * D, ep.actions.begin() + (t + 1) * D);
-    s = tok.builder->build_wm(in);
+    const auto mask_kind = cfg.sequence.action_mask ? rynn::tok::MaskKind::kAction : rynn::tok::MaskKind::kCausal;
+    std::vector<uint8_t> mask = rynn::tok::build_mask(s, mask_kind);
+
+    // JSON: the library's layout plus id ranges, start positions and loss per segment.
+    json j = rynn::tok::sample_layout_json(s, *tok.vocab);
+    for (size_t i = 0; i < s.segments.size(); ++i) {
+      const Segment& seg = s.segments[i];
+      auto lo = std::min_element(s.ids.begin() + seg.begin, s.ids.begin() + seg.end);
+      auto hi = std::max_element(s.ids.begin() + seg.begin, s.ids.begin() + seg.end);
+      json& js = j["segments"][i];
+      js["start"] = seg.begin;
+      js["id_range"] = {*lo, *hi};
+      std::string loss = "none";
+      for (int32_t p = seg.begin; p < seg.end; ++p)
+        if (s.labels[p] != rynn::tok::kIgnoreLabel) loss = loss_name(s.loss_kind[p]);
+      js["loss"] = loss;
+      js["token_ids"] = std::vector<int32_t>(s.ids.begin() + seg.begin, s.ids.begin() + seg.end);
+    }
+    int64_t n_action = 0, n_image = 0;
+    json sup{{"convention", "labels[i] is the target of the logits at position i-1 (labels[0] unused)"},
+             {"action_ce", {{"positions", ranges_of(s, LossKind::kAction, &n_action)}}},
+             {"image_ce", {{"positions", ranges_of(s, LossKind::kImage, &n_image)}}}};
+    sup["action_ce"]["count"] = n_action;
+    sup["image_ce"]["count"] = n_image;
+    if (s.kind == rynn::tok::SampleKind::kVla)
+      sup["l1"] = {{"reads_positions", {0, s.prefix_len - 1}},
+                   {"target_shape", {s.chunk, s.action_dim}},
+                   {"target", cfg.sequence.target_bin_centres ? "bin centres" : "normalised raw chunk"}};
+    j["supervision"] = sup;
+    j["loss_per_position"] = json::array();
+    for (int32_t p = 0; p < s.size(); ++p)
+      j["loss_per_position"].push_back(s.labels[p] == rynn::tok::kIgnoreLabel ? 0 : s.loss_kind[p]);
+
+    int64_t allowed = 0;
+    for (auto m : mask) allowed += m;
+    const int T = s.size();
+    const int scale = (int)a.get_int("--scale", std::clamp(768 / std::max(1, T), 1, 16));
+    if (scale < 1 || scale > 64) rynn::throw_error("rynn data tokens: --scale must be in 1..64, got ", scale);
+    // --episode all: one JSON line per episode and no mask PNG (all masks of one t have the same layout).
+    const std::string out =
+        all ? "" : a.get("--out", "tokens_" + kind + "_e" + std::to_string(E) + "_t" + std::to_string(t) + ".png");
+    const int side = all ? 0 : write_mask_png(out, mask, s, scale);
+
+    j["config"] = config;
+    j["episode"] = E;
+    j["t"] = t;
+    j["episode_length"] = ep.length;
+    j["split"] = std::binary_search(split.val.begin(), split.val.end(), (int64_t)E) ? "val" : "train";
+    j["instruction"] = ep.instruction;
+    j["tokenizer"] = from_run ? run_tok.string() : std::string("built from the training split (no run yet)");
+    j["vocab"] = tok.vocab->to_json();
+    const bool causal = s.kind == rynn::tok::SampleKind::kWm || mask_kind == rynn::tok::MaskKind::kCausal;
+    j["mask"] = {{"kind", causal ? "causal" : "action"},
+                 {"allowed", allowed},
+                 {"png", out},
+                 {"scale", scale},
+                 {"margin", kMargin},
+                 {"side", side}};
+    std::printf("%s\n", j.dump().c_str());
   }
-  const auto mask_kind = cfg.sequence.action_mask ? rynn::tok::MaskKind::kAction : rynn::tok::MaskKind::kCausal;
-  std::vector<uint8_t> mask = rynn::tok::build_mask(s, mask_kind);
-
-  // JSON: the library's layout plus id ranges, start positions and loss per segment.
-  json j = rynn::tok::sample_layout_json(s, *tok.vocab);
-  for (size_t i = 0; i < s.segments.size(); ++i) {
-    const Segment& seg = s.segments[i];
-    auto lo = std::min_element(s.ids.begin() + seg.begin, s.ids.begin() + seg.end);
-    auto hi = std::max_element(s.ids.begin() + seg.begin, s.ids.begin() + seg.end);
-    json& js = j["segments"][i];
-    js["start"] = seg.begin;
-    js["id_range"] = {*lo, *hi};
-    std::string loss = "none";
-    for (int32_t p = seg.begin; p < seg.end; ++p)
-      if (s.labels[p] != rynn::tok::kIgnoreLabel) loss = loss_name(s.loss_kind[p]);
-    js["loss"] = loss;
-  }
-  int64_t n_action = 0, n_image = 0;
-  json sup{{"convention", "labels[i] is the target of the logits at position i-1 (labels[0] unused)"},
-           {"action_ce", {{"positions", ranges_of(s, LossKind::kAction, &n_action)}}},
-           {"image_ce", {{"positions", ranges_of(s, LossKind::kImage, &n_image)}}}};
-  sup["action_ce"]["count"] = n_action;
-  sup["image_ce"]["count"] = n_image;
-  if (s.kind == rynn::tok::SampleKind::kVla)
-    sup["l1"] = {{"reads_positions", {0, s.prefix_len - 1}},
-                 {"target_shape", {s.chunk, s.action_dim}},
-                 {"target", cfg.sequence.target_bin_centres ? "bin centres" : "normalised raw chunk"}};
-  j["supervision"] = sup;
-  j["loss_per_position"] = json::array();
-  for (int32_t p = 0; p < s.size(); ++p) j["loss_per_position"].push_back(s.labels[p] == rynn::tok::kIgnoreLabel ? 0 : s.loss_kind[p]);
-
-  int64_t allowed = 0;
-  for (auto m : mask) allowed += m;
-  const int T = s.size();
-  const int scale = (int)a.get_int("--scale", std::clamp(768 / std::max(1, T), 1, 16));
-  if (scale < 1 || scale > 64) rynn::throw_error("rynn data tokens: --scale must be in 1..64, got ", scale);
-  const std::string out = a.get("--out", "tokens_" + kind + "_e" + std::to_string(E) + "_t" + std::to_string(t) + ".png");
-  const int side = write_mask_png(out, mask, s, scale);
-
-  j["config"] = config;
-  j["episode"] = E;
-  j["t"] = t;
-  j["episode_length"] = ep.length;
-  j["split"] = std::binary_search(split.val.begin(), split.val.end(), (int64_t)E) ? "val" : "train";
-  j["instruction"] = ep.instruction;
-  j["tokenizer"] = from_run ? run_tok.string() : std::string("built from the training split (no run yet)");
-  j["vocab"] = tok.vocab->to_json();
-  j["mask"] = {{"kind", s.kind == rynn::tok::SampleKind::kWm || mask_kind == rynn::tok::MaskKind::kCausal ? "causal" : "action"},
-               {"allowed", allowed},
-               {"png", out},
-               {"scale", scale},
-               {"margin", kMargin},
-               {"side", side}};
-  std::printf("%s\n", j.dump().c_str());
   return 0;
 }
 
 }  // namespace
 
 RYNN_COMMAND("data tokens", "layout of one VLA/WM training sample: segments, ids, labels, attention-mask PNG",
-             "usage: rynn data tokens CONFIG --episode E --t T [--kind vla|wm] [--out FILE.png] [--scale S]\n"
+             "usage: rynn data tokens CONFIG --episode E|all --t T [--kind vla|wm] [--out FILE.png] [--scale S]\n"
              "                        [key.sub=value ...]\n"
              "Loads CONFIG as `rynn train` does (demos and image tokenizer made on first use; the run's tokenizer/\n"
              "when <out_dir>/<name> exists, else BPE and bins built from the training split) and builds the sample\n"
              "the sampler would: episode E (0-based, of all episodes read), time t (VLA: 0..length-1, WM: 0..length-2).\n"
              "Prints {kind, length, prefix_len, supervised, segments: [{name, kind, begin, end, start, length,\n"
-             "id_range: [lo, hi], ids, supervised, loss}], supervision: {action_ce, image_ce: {positions, count}, l1},\n"
+             "id_range: [lo, hi], ids, token_ids, supervised, loss}], supervision: {action_ce, image_ce: {positions, count}, l1},\n"
              "loss_per_position, vocab, mask: {kind, allowed, png, scale, margin, side}, episode, t, split, ...}.\n"
              "Writes the attention mask as a PNG (default tokens_<kind>_e<E>_t<T>.png): side = margin + length*scale,\n"
-             "coloured segment strips on the top/left margin, white = may attend (row = query, column = key).",
+             "coloured segment strips on the top/left margin, white = may attend (row = query, column = key).\n"
+             "--episode all: the sample at time t of every episode, one JSON object per line, no PNG (mask.png \"\").",
              run);

@@ -1,6 +1,7 @@
 #include "data/image.h"
 
 #include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 #include "core/check.h"
@@ -26,6 +27,34 @@ std::vector<uint8_t> resize_frames(const std::vector<uint8_t>& frames, int64_t T
     cv::Mat dst(h, w, CV_8UC3, out.data() + size_t(t) * h * w * 3);
     cv::resize(src, dst, cv::Size(w, h), 0, 0, interp);
   }
+  return out;
+}
+
+PixelBox crop_pixels(const CropBox& b, int H, int W) {
+  if (!(b.top >= 0 && b.left >= 0 && b.height > 0 && b.width > 0 && b.top + b.height <= 1 + 1e-9 &&
+        b.left + b.width <= 1 + 1e-9))
+    throw_error("crop [top ", b.top, ", left ", b.left, ", height ", b.height, ", width ", b.width,
+                "] must lie inside the frame (fractions, top + height <= 1, left + width <= 1)");
+  PixelBox p;
+  p.y = (int)std::lround(b.top * H);
+  p.x = (int)std::lround(b.left * W);
+  p.h = std::min((int)std::lround((b.top + b.height) * H), H) - p.y;
+  p.w = std::min((int)std::lround((b.left + b.width) * W), W) - p.x;
+  if (p.h < 1 || p.w < 1)
+    throw_error("crop [top ", b.top, ", left ", b.left, ", height ", b.height, ", width ", b.width, "] of a ", H, "x",
+                W, " frame keeps no pixel");
+  return p;
+}
+
+std::vector<uint8_t> crop_frames(const std::vector<uint8_t>& frames, int64_t T, int H, int W, const CropBox& box) {
+  RYNN_CHECK(frames.size() == size_t(T) * H * W * 3) << frames.size() << " bytes for " << T << "x" << H << "x" << W << "x3";
+  const PixelBox p = crop_pixels(box, H, W);
+  std::vector<uint8_t> out(size_t(T) * p.h * p.w * 3);
+  for (int64_t t = 0; t < T; ++t)
+    for (int r = 0; r < p.h; ++r) {
+      const uint8_t* src = frames.data() + ((size_t(t) * H + p.y + r) * W + p.x) * 3;
+      std::copy(src, src + size_t(p.w) * 3, out.data() + (size_t(t) * p.h + r) * p.w * 3);
+    }
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "data/episode.h"
+#include "data/image.h"
 
 namespace rynn::data {
 
@@ -15,6 +16,13 @@ namespace rynn::data {
 Episode no_op_filter(const Episode& e, double threshold = 1e-4);
 // Both cameras to h x w (area averaging when shrinking).
 Episode resize(const Episode& e, int h, int w);
+// The front camera cropped to `box` (the wrist view is kept whole), then both resized to h x w: the frames a
+// run with data.crop trains on. A whole box is resize alone.
+Episode crop_resize(const Episode& e, const CropBox& box, int h, int w);
+// One upright H x W x 3 frame the same way (what a policy sees of a live camera frame).
+std::vector<uint8_t> crop_resize_frame(const std::vector<uint8_t>& img, int H, int W, const CropBox& box, int h, int w);
+// [top, left, height, width] (what a tokenizer's vq_train.json records as front_crop).
+nlohmann::json crop_to_json(const CropBox& box);
 
 struct Split {
   std::vector<int64_t> train, val;  // episode indices, each sorted

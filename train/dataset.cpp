@@ -159,8 +159,8 @@ std::vector<data::Episode> load_episodes(const DataConfig& cfg) {
   if (eps.empty()) throw_error(cfg.path, ": no episodes");
   for (auto& e : eps) {
     if (cfg.no_op_filter && e.action_dim == 7) e = data::no_op_filter(e);
-    if (e.height != cfg.image_size || e.width != cfg.image_size)
-      e = data::resize(e, (int)cfg.image_size, (int)cfg.image_size);
+    if (!cfg.crop.whole() || e.height != cfg.image_size || e.width != cfg.image_size)
+      e = data::crop_resize(e, cfg.crop, (int)cfg.image_size, (int)cfg.image_size);
   }
   return eps;
 }

@@ -35,7 +35,8 @@ std::vector<DemoGenTaskResult> generate_demos(const std::string& out_dir, const 
 bool dataset_present(const std::string& path);
 // Generates the config's dataset when it is missing and data.generate_suite is set.
 void ensure_dataset(const DataConfig& cfg, const std::string& where);
-// Reads every episode (images included), applies the no-op filter (if on) and resizes to image_size.
+// Reads every episode (images included), applies the no-op filter (if on), crops the front camera to data.crop
+// and resizes both cameras to image_size.
 std::vector<data::Episode> load_episodes(const DataConfig& cfg);
 
 }  // namespace rynn::train

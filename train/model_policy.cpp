@@ -2,11 +2,11 @@
 
 #include <chrono>
 #include <cmath>
-#include <opencv2/imgproc.hpp>
 #include <set>
 
 #include "core/autograd.h"
 #include "core/check.h"
+#include "data/preprocess.h"
 #include "nn/action_decoding.h"
 #include "tokenizers/mask.h"
 
@@ -29,11 +29,19 @@ const char* decode_mode_name(nn::DecodeMode m) {
 }
 
 namespace {
-std::vector<uint8_t> resized(const std::vector<uint8_t>& img, int h, int w, int size) {
-  if (h == size && w == size) return img;
-  cv::Mat src(h, w, CV_8UC3, const_cast<uint8_t*>(img.data())), dst;
-  cv::resize(src, dst, {size, size}, 0, 0, size < h ? cv::INTER_AREA : cv::INTER_LINEAR);
-  return std::vector<uint8_t>(dst.data, dst.data + (size_t)size * size * 3);
+// The camera frames as the run's episodes hold them (train::load_episodes): the front view cropped to data.crop,
+// both resized to data.image_size, then VQ codes.
+tok::Frame encode_frame(const LoadedRun& run, const sim::Observation& obs) {
+  const auto& d = run.cfg.data;
+  const int size = (int)d.image_size;
+  tok::Frame f;
+  auto front = data::crop_resize_frame(obs.front, obs.height, obs.width, d.crop, size, size);
+  f.front = run.tok.image->encode({front.data(), size, size, 3});
+  if (run.cfg.sequence.wrist) {
+    auto wrist = data::crop_resize_frame(obs.wrist, obs.height, obs.width, {}, size, size);
+    f.wrist = run.tok.image->encode({wrist.data(), size, size, 3});
+  }
+  return f;
 }
 }  // namespace
 
@@ -75,15 +83,7 @@ void ModelPolicy::reset() {
 std::vector<std::vector<float>> ModelPolicy::predict_chunk(const sim::Observation& obs) {
   auto t0 = std::chrono::steady_clock::now();
   const RunConfig& cfg = run_.cfg;
-  const int size = (int)cfg.data.image_size;
-  tok::Frame f;
-  auto front = resized(obs.front, obs.height, obs.width, size);
-  f.front = run_.tok.image->encode({front.data(), size, size, 3});
-  if (cfg.sequence.wrist) {
-    auto wrist = resized(obs.wrist, obs.height, obs.width, size);
-    f.wrist = run_.tok.image->encode({wrist.data(), size, size, 3});
-  }
-  history_.push_back(std::move(f));
+  history_.push_back(encode_frame(run_, obs));
   while ((int64_t)history_.size() > cfg.sequence.history) history_.pop_front();
 
   const int D = run_.tok.action_bins->dim();
@@ -148,15 +148,7 @@ std::vector<float> ModelPolicy::act(const sim::Observation& obs) {
     since_plan_ = 0;
   } else {
     // Keep the frame history current even while executing a chunk open-loop.
-    const int size = (int)run_.cfg.data.image_size;
-    tok::Frame f;
-    auto front = resized(obs.front, obs.height, obs.width, size);
-    f.front = run_.tok.image->encode({front.data(), size, size, 3});
-    if (run_.cfg.sequence.wrist) {
-      auto wrist = resized(obs.wrist, obs.height, obs.width, size);
-      f.wrist = run_.tok.image->encode({wrist.data(), size, size, 3});
-    }
-    history_.push_back(std::move(f));
+    history_.push_back(encode_frame(run_, obs));
     while ((int64_t)history_.size() > run_.cfg.sequence.history) history_.pop_front();
   }
   std::vector<float> a = queue_.front();

@@ -19,6 +19,14 @@ void DataConfig::visit(ConfigVisitor& v) {
           "demos that show the expert correcting); 0: none",
           non_negative());
   v.field("image_size", image_size, "frames are resized to this square size", at_least(8));
+  v.section("crop", "front camera: the part of each frame kept before the resize, as fractions of the upright frame "
+            "(the same box in training, evaluation and the tokenizer; the wrist view is not cropped)",
+            [&](ConfigVisitor& s) {
+              s.field("top", crop.top, "first row kept, fraction of the height", unit_interval());
+              s.field("left", crop.left, "first column kept, fraction of the width", unit_interval());
+              s.field("height", crop.height, "rows kept, fraction of the height", positive());
+              s.field("width", crop.width, "columns kept, fraction of the width", positive());
+            });
   v.field("val_fraction", val_fraction, "fraction of episodes held out (below 1: some must train)", fraction_below_one());
   v.field("split_seed", split_seed, "seed of the train/validation split");
   v.field("no_op_filter", no_op_filter, "drop no-op steps (OpenVLA rule)");
@@ -150,6 +158,9 @@ void RunConfig::validate(const std::string& where) const {
   if (model.image_pos == "learned_2d" && !sequence.row_breaks)
     throw_error(where, ": model.image_pos: learned_2d counts an image code's row from the row breaks, so it needs "
                 "sequence.row_breaks: true");
+  if (data.crop.top + data.crop.height > 1 + 1e-9 || data.crop.left + data.crop.width > 1 + 1e-9)
+    throw_error(where, ": data.crop: top + height (", data.crop.top + data.crop.height, ") and left + width (",
+                data.crop.left + data.crop.width, ") must be at most 1: the box must lie inside the frame");
   if (data.image_size % vq.grid != 0)
     throw_error(where, ": vq.grid ", vq.grid, " must divide data.image_size ", data.image_size);
   int64_t down = data.image_size / vq.grid, levels = 1;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "data/image.h"
 #include "train/config_io.h"
 
 namespace rynn::train {
@@ -20,6 +21,7 @@ struct DataConfig {
   bool shared_layouts = false; // when generating: demo k of every task starts from the same layout
   double exec_noise = 0.0;     // when generating: DART noise std on the executed (not recorded) position actions
   int64_t image_size = 64;     // frames are resized to image_size x image_size for the tokenizer and model
+  data::CropBox crop;          // front camera: this box (fractions of the upright frame) before the resize; whole by default
   double val_fraction = 0.1;   // held-out episodes (seeded split, saved to the run)
   int64_t split_seed = 0;
   bool no_op_filter = true;    // OpenVLA rule: drop near-zero actions that keep the gripper command

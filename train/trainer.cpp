@@ -389,6 +389,16 @@ std::shared_ptr<const tok::ImageTokenizer> image_tokenizer_for(const RunConfig& 
     dist.barrier();
   }
   auto t = tok::VqImageTokenizer::load(dir);
+  // A tokenizer trained on other front-camera crops still encodes these frames, only less well: said, not refused.
+  const fs::path summary = fs::path(dir) / "vq_train.json";
+  if (fs::exists(summary) && Distributed::get().is_root()) {
+    const nlohmann::json j = nlohmann::json::parse(read_text_file(summary.string()), nullptr, false);
+    const nlohmann::json want = data::crop_to_json(cfg.data.crop);
+    const nlohmann::json had = j.is_object() && j.contains("front_crop") ? j["front_crop"] : data::crop_to_json({});
+    if (had != want)
+      std::fprintf(stderr, "tokenizer: warning: %s was trained on front frames cropped to %s; this run crops them to %s "
+                   "(data.crop)\n", dir.c_str(), had.dump().c_str(), want.dump().c_str());
+  }
   if (t->image_height() != cfg.data.image_size)
     throw_error(dir, ": the image tokenizer takes ", t->image_height(), " px images, the config's data.image_size is ",
                 cfg.data.image_size);

@@ -16,6 +16,7 @@
 #include "core/progress.h"
 #include "core/safetensors.h"
 #include "core/threading.h"
+#include "data/preprocess.h"
 #include "nn/vq/losses.h"
 #include "nn/vq/vqgan.h"
 #include "tokenizers/vq_image_tokenizer.h"
@@ -299,7 +300,8 @@ VqTrainResult train_vq(const RunConfig& cfg, const std::vector<data::Episode>& e
                          {"seconds_this_process", res.seconds},
                          {"cpu_seconds_this_process", (double)std::clock() / CLOCKS_PER_SEC},  // all threads; wall time is inflated on a loaded machine
                          {"threads", num_threads()}, {"train_frames", N}, {"val_frames", (int64_t)val.ptr.size()},
-                         {"image_size", cfg.data.image_size}, {"grid", vq_model_config(cfg).grid()}, {"codebook", vc.codebook}};
+                         {"image_size", cfg.data.image_size}, {"grid", vq_model_config(cfg).grid()}, {"codebook", vc.codebook},
+                         {"front_crop", data::crop_to_json(cfg.data.crop)}};
   write_file_atomic((fs::path(dir) / "vq_train.json").string(), summary.dump(2) + "\n");
   return res;
 }

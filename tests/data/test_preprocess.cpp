@@ -1,4 +1,4 @@
-// No-op filter, resize, split, statistics.
+// No-op filter, crop, resize, split, statistics.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -122,6 +122,77 @@ TEST(Preprocess, RotateAndResize) {
   EXPECT_EQ(s.front[6], 101);
   EXPECT_EQ(s.front[9], 141);
   EXPECT_EQ(s.height, 2);
+}
+
+// A crop box is in fractions of the upright frame; in pixels it rounds its edges, so the same box keeps the same
+// view at 128 and at 256 px. Out-of-frame and empty boxes are errors naming the box.
+TEST(Preprocess, CropPixelsRoundTheEdgesAndRefuseBoxesOutsideTheFrame) {
+  const CropBox b{0.06, 0.14, 0.7, 0.7};
+  const PixelBox p = crop_pixels(b, 128, 128);
+  EXPECT_EQ(p.y, 8);   // round(7.68)
+  EXPECT_EQ(p.x, 18);  // round(17.92)
+  EXPECT_EQ(p.h, 97 - 8);   // round(0.76 * 128) = 97
+  EXPECT_EQ(p.w, 108 - 18); // round(0.84 * 128) = 108 (107.52)
+  const PixelBox q = crop_pixels(b, 256, 256);
+  EXPECT_EQ(q.y, 15);
+  EXPECT_EQ(q.h, 195 - 15);
+  const PixelBox whole = crop_pixels({}, 5, 7);
+  EXPECT_EQ(whole.y, 0);
+  EXPECT_EQ(whole.h, 5);
+  EXPECT_EQ(whole.w, 7);
+  auto error = [](const CropBox& c, int H) {
+    try {
+      crop_pixels(c, H, H);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_NE(error({0.5, 0, 0.6, 1}, 64).find("must lie inside the frame"), std::string::npos);
+  EXPECT_NE(error({0, 0.2, 1, 0.9}, 64).find("must lie inside the frame"), std::string::npos);
+  EXPECT_NE(error({0, 0, 0.001, 1}, 64).find("keeps no pixel"), std::string::npos) << error({0, 0, 0.001, 1}, 64);
+  EXPECT_EQ(error({0.5, 0.5, 0.5, 0.5}, 64), "(no error)");
+}
+
+// The front camera is cropped, then both views are resized; a live frame (what the policy sees) goes through the
+// same steps and gives the same bytes as the episode's frame.
+TEST(Preprocess, CropResizeCutsTheFrontViewOnlyAndEqualsTheLiveFramePath) {
+  const int H = 8, W = 8;
+  Episode e;
+  e.length = 2;
+  e.height = H;
+  e.width = W;
+  for (int t = 0; t < 2; ++t)
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x)
+        for (int c = 0; c < 3; ++c) {
+          e.front.push_back(uint8_t(t * 100 + y * 10 + x + c));
+          e.wrist.push_back(uint8_t(200 - y * 10 - x));
+        }
+  const CropBox box{0.25, 0.5, 0.5, 0.5};  // rows 2..5, columns 4..7
+  const auto cut = crop_frames(e.front, 2, H, W, box);
+  ASSERT_EQ(cut.size(), 2u * 4 * 4 * 3);
+  EXPECT_EQ(cut[0], 24);                        // t 0, (y 2, x 4), channel 0
+  EXPECT_EQ(cut[(3 * 4 + 3) * 3 + 2], 57 + 2);  // t 0, last pixel (y 5, x 7), channel 2
+  EXPECT_EQ(cut[4 * 4 * 3], 124);               // t 1 starts at (2, 4) again
+  // 4x4 crop -> 2x2: the means of 2x2 blocks of the crop; the wrist view is the whole frame resized.
+  Episode r = crop_resize(e, box, 2, 2);
+  ASSERT_EQ(r.front.size(), 2u * 2 * 2 * 3);
+  EXPECT_EQ(r.height, 2);
+  EXPECT_EQ(r.front[0], 30);          // (y 2..3, x 4..5): mean of 24, 25, 34, 35 = 29.5, the half rounded up
+  EXPECT_EQ(r.front[3], 32);          // (y 2..3, x 6..7): mean 31.5
+  EXPECT_EQ(r.front[6], 50);          // (y 4..5, x 4..5): mean 49.5
+  Episode w = resize(e, 2, 2);
+  EXPECT_EQ(r.wrist, w.wrist);
+  EXPECT_NE(r.front, w.front);
+  // The live path, frame by frame.
+  for (int t = 0; t < 2; ++t) {
+    std::vector<uint8_t> frame(e.front.begin() + t * H * W * 3, e.front.begin() + (t + 1) * H * W * 3);
+    const auto live = crop_resize_frame(frame, H, W, box, 2, 2);
+    EXPECT_EQ(live, std::vector<uint8_t>(r.front.begin() + t * 12, r.front.begin() + (t + 1) * 12)) << "t " << t;
+  }
+  // A whole box is the plain resize.
+  EXPECT_EQ(crop_resize(e, {}, 2, 2).front, w.front);
 }
 
 }  // namespace

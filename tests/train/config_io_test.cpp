@@ -212,6 +212,22 @@ TEST(RunConfigDefaults, ImagePosSetsTheVocabularyIdsAndTheGrid) {
   EXPECT_EQ(load_error(f, {"sequence.row_breaks=false"}), "(no error)");
 }
 
+// data.crop: the whole frame by default; a box that leaves the frame or has no size is refused when read.
+TEST(RunConfigDefaults, CropIsWholeByDefaultAndMustLieInsideTheFrame) {
+  const std::string f = config_file("crop", "name: r\n");
+  EXPECT_TRUE(rynn::train::load_run_config(f).data.crop.whole());
+  const auto c = rynn::train::load_run_config(f, {"data.crop.top=0.06", "data.crop.left=0.14", "data.crop.height=0.7",
+                                                  "data.crop.width=0.7"}).data.crop;
+  EXPECT_FALSE(c.whole());
+  EXPECT_DOUBLE_EQ(c.top, 0.06);
+  EXPECT_DOUBLE_EQ(c.width, 0.7);
+  const std::string out = load_error(f, {"data.crop.top=0.5", "data.crop.height=0.6"});
+  EXPECT_NE(out.find("data.crop: top + height (1.1) and left + width (1) must be at most 1"), std::string::npos) << out;
+  EXPECT_NE(load_error(f, {"data.crop.width=0"}).find("data.crop.width"), std::string::npos)
+      << load_error(f, {"data.crop.width=0"});
+  EXPECT_NE(load_error(f, {"data.crop.left=-0.1"}).find("data.crop.left"), std::string::npos);
+}
+
 // eval.seed would seed nothing (the evaluation is deterministic), so a value other than 0 is refused, not ignored.
 TEST(RunConfigDefaults, EvalSeedOtherThanZeroIsAnError) {
   const std::string f = config_file("eval_seed", "name: r\neval:\n  seed: 0\n");

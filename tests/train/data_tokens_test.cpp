@@ -10,6 +10,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -169,6 +170,57 @@ TEST(DataTokens, WmSampleSupervisesTheNextFrame) {
   cv::Mat img = cv::imread(png.string(), cv::IMREAD_COLOR);
   ASSERT_FALSE(img.empty());
   EXPECT_EQ(img.cols, j["mask"]["margin"].get<int>() + 2 * T);
+}
+
+// --episode all: one JSON line per episode, each the sample --episode E prints (its token_ids included).
+TEST(DataTokens, AllEpisodesGiveOneLineEachWithTheTokenIds) {
+  Result all = tokens("--episode all --t 0");
+  ASSERT_EQ(all.rc, 0) << all.err;
+  std::vector<json> lines;
+  std::istringstream in(all.out);
+  for (std::string l; std::getline(in, l);)
+    if (!l.empty()) lines.push_back(json::parse(l));
+  ASSERT_GE(lines.size(), 2u);
+  for (size_t e = 0; e < lines.size(); ++e) {
+    EXPECT_EQ(lines[e]["episode"], (int64_t)e);
+    EXPECT_EQ(lines[e]["mask"]["png"], "");
+    for (const auto& seg : lines[e]["segments"])
+      EXPECT_EQ((int64_t)seg["token_ids"].size(), seg["length"].get<int64_t>()) << seg.dump();
+  }
+  Result one = tokens("--episode 1 --t 0 --out " + (work() / "one.png").string());
+  ASSERT_EQ(one.rc, 0) << one.err;
+  json j = json::parse(one.out);
+  ASSERT_EQ(j["segments"].size(), lines[1]["segments"].size());
+  for (size_t i = 0; i < j["segments"].size(); ++i)
+    EXPECT_EQ(j["segments"][i]["token_ids"], lines[1]["segments"][i]["token_ids"]) << j["segments"][i]["name"];
+  // The front block: img_start, 4 rows of 4 codes each closed by a row break, img_end.
+  const json codes = range_of(j["vocab"], "image_code"), special = range_of(j["vocab"], "special");
+  int n_codes = 0;
+  for (int64_t id : lines[1]["segments"][3]["token_ids"]) {
+    const bool is_code = id >= codes["begin"].get<int64_t>() && id < codes["end"].get<int64_t>();
+    n_codes += is_code;
+    EXPECT_TRUE(is_code || (id >= special["begin"].get<int64_t>() && id < special["end"].get<int64_t>())) << id;
+  }
+  EXPECT_EQ(n_codes, 16);
+}
+
+// data.crop reaches the samples: the front view's codes change, the wrist view's do not; the tokenizer (trained
+// once, by whichever run came first) warns the run whose box differs from its own.
+TEST(DataTokens, CropChangesTheFrontCodesOnly) {
+  Result whole = tokens("--episode 0 --t 0 --out " + (work() / "whole.png").string());
+  Result crop = tokens("--episode 0 --t 0 data.crop.top=0.25 data.crop.left=0.25 data.crop.height=0.5 "
+                       "data.crop.width=0.5 --out " + (work() / "crop.png").string());
+  ASSERT_EQ(whole.rc, 0) << whole.err;
+  ASSERT_EQ(crop.rc, 0) << crop.err;
+  json a = json::parse(whole.out), b = json::parse(crop.out);
+  ASSERT_EQ(a["segments"][3]["name"], "front t");
+  ASSERT_EQ(a["segments"][4]["name"], "wrist t");
+  EXPECT_NE(a["segments"][3]["token_ids"], b["segments"][3]["token_ids"]);
+  EXPECT_EQ(a["segments"][4]["token_ids"], b["segments"][4]["token_ids"]);
+  EXPECT_EQ(a["segments"][2]["token_ids"], b["segments"][2]["token_ids"]);  // state
+  const bool warned_whole = whole.err.find("tokenizer: warning:") != std::string::npos;
+  const bool warned_crop = crop.err.find("tokenizer: warning:") != std::string::npos;
+  EXPECT_NE(warned_whole, warned_crop) << whole.err << "\n---\n" << crop.err;
 }
 
 TEST(DataTokens, BadArgumentsFailWithOneLine) {
