@@ -29,21 +29,27 @@ const char* decode_mode_name(nn::DecodeMode m) {
 }
 
 namespace {
-// The camera frames as the run's episodes hold them (train::load_episodes): the front view cropped to data.crop,
-// both resized to data.image_size, then VQ codes.
-tok::Frame encode_frame(const LoadedRun& run, const sim::Observation& obs) {
-  const auto& d = run.cfg.data;
-  const int size = (int)d.image_size;
+tok::Frame encode_frame(const LoadedRun& run, const sim::Observation& obs, bool episode_frames) {
+  const int size = (int)run.cfg.data.image_size;
+  const PolicyPixels px = policy_pixels(run.cfg, obs, episode_frames);
   tok::Frame f;
-  auto front = data::crop_resize_frame(obs.front, obs.height, obs.width, d.crop, size, size);
-  f.front = run.tok.image->encode({front.data(), size, size, 3});
-  if (run.cfg.sequence.wrist) {
-    auto wrist = data::crop_resize_frame(obs.wrist, obs.height, obs.width, {}, size, size);
-    f.wrist = run.tok.image->encode({wrist.data(), size, size, 3});
-  }
+  f.front = run.tok.image->encode({px.front.data(), size, size, 3});
+  if (!px.wrist.empty()) f.wrist = run.tok.image->encode({px.wrist.data(), size, size, 3});
   return f;
 }
 }  // namespace
+
+PolicyPixels policy_pixels(const RunConfig& cfg, const sim::Observation& obs, bool episode_frames) {
+  const int size = (int)cfg.data.image_size;
+  if (episode_frames)
+    RYNN_CHECK(obs.height == size && obs.width == size)
+        << "episode frames are " << obs.height << "x" << obs.width << ", data.image_size is " << size;
+  PolicyPixels px;
+  px.front = data::crop_resize_frame(obs.front, obs.height, obs.width, episode_frames ? data::CropBox{} : cfg.data.crop,
+                                     size, size);
+  if (cfg.sequence.wrist) px.wrist = data::crop_resize_frame(obs.wrist, obs.height, obs.width, {}, size, size);
+  return px;
+}
 
 std::vector<float> gripper_levels(const std::vector<data::Episode>& eps, const std::vector<int64_t>& ids) {
   std::set<int64_t> seen;  // in 1e-4 units
@@ -83,7 +89,7 @@ void ModelPolicy::reset() {
 std::vector<std::vector<float>> ModelPolicy::predict_chunk(const sim::Observation& obs) {
   auto t0 = std::chrono::steady_clock::now();
   const RunConfig& cfg = run_.cfg;
-  history_.push_back(encode_frame(run_, obs));
+  history_.push_back(encode_frame(run_, obs, opt_.episode_frames));
   while ((int64_t)history_.size() > cfg.sequence.history) history_.pop_front();
 
   const int D = run_.tok.action_bins->dim();
@@ -148,7 +154,7 @@ std::vector<float> ModelPolicy::act(const sim::Observation& obs) {
     since_plan_ = 0;
   } else {
     // Keep the frame history current even while executing a chunk open-loop.
-    history_.push_back(encode_frame(run_, obs));
+    history_.push_back(encode_frame(run_, obs, opt_.episode_frames));
     while ((int64_t)history_.size() > run_.cfg.sequence.history) history_.pop_front();
   }
   std::vector<float> a = queue_.front();

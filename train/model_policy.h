@@ -26,7 +26,16 @@ struct ModelPolicyOptions {
   // 7-D arm actions: the gripper command (dimension 6) is snapped to the nearest of these raw values; empty:
   // LIBERO's binary command, -1 or +1 by sign. See gripper_levels.
   std::vector<float> gripper_levels;
+  // The observations hold a run's episode frames (train::load_episodes: already cropped to data.crop and at
+  // data.image_size), as the open-loop error feeds them, not camera frames: they are encoded as they are.
+  bool episode_frames = false;
 };
+// The front and wrist pixels (data.image_size square; wrist empty unless sequence.wrist) a policy encodes: camera
+// frames are cropped to data.crop and resized as train::load_episodes does; episode frames are used as they are.
+struct PolicyPixels {
+  std::vector<uint8_t> front, wrist;
+};
+PolicyPixels policy_pixels(const RunConfig& cfg, const sim::Observation& obs, bool episode_frames);
 // The gripper commands (action dimension 6) the episodes `ids` use, sorted, when there are at most 8 distinct
 // values (to 1e-4): the scripted experts of rynn's sim use -1 open, 0 half open (the drawer handle), +1 closed,
 // where the LIBERO binary -1 / +1 would turn every half-open step into open or closed by the sign of noise.

@@ -122,8 +122,10 @@ OpenLoopStats open_loop_actions(const LoadedRun& run, const std::vector<data::Ep
                                 const std::vector<int64_t>& ids, int64_t stride, const ModelPolicyOptions& opt,
                                 int64_t until) {
   const OpenLoopOptions o = open_loop_options(run, stride, until, opt.gripper_levels);
+  ModelPolicyOptions po = opt;
+  po.episode_frames = true;  // eps went through load_episodes: cropped and resized once already
   return open_loop_error(eps, ids, *run.tok.action_bins, o, [&](const data::Episode& e) -> ChunkPredictor {
-    auto p = std::make_shared<ModelPolicy>(run, e.instruction, opt);
+    auto p = std::make_shared<ModelPolicy>(run, e.instruction, po);
     return [p](const sim::Observation& obs) { return p->predict_chunk(obs); };
   });
 }
