@@ -17,7 +17,7 @@ find). Prints the error per axis in cm (mean absolute) and how much each predict
 --codebook VQ.safetensors: also ridge regression on the codes' (l2-normalised) codebook vectors, a dense view
   of what the codes say, closer to what learned embeddings can read than the one-hot ids.
 
-Usage: scripts/grasp_probe.py DATA_DIR [--size 64] [--k 5] [--codes FILE [--codebook VQ.safetensors]]
+Usage: scripts/grasp_probe.py DATA_DIR [--size 64] [--crop T,L,H,W] [--k 5] [--codes FILE [--codebook VQ.safetensors]]
 Needs python3-h5py and python3-numpy (Debian); a test/analysis tool only.
 """
 import argparse
@@ -31,9 +31,29 @@ import numpy as np
 
 
 def area_resize(img, size):
-    h = img.shape[0]
-    f = h // size
-    return img.reshape(size, f, size, f, 3).mean(axis=(1, 3))
+    # Block means when the size divides the frame (as OpenCV's INTER_AREA), else per-pixel weights of the overlap.
+    h, w = img.shape[:2]
+    if h % size == 0 and w % size == 0:
+        return img.reshape(size, h // size, size, w // size, 3).mean(axis=(1, 3))
+    def weights(n):
+        m = np.zeros((size, n))
+        for i in range(size):
+            a, b = i * n / size, (i + 1) * n / size
+            for j in range(int(a), min(n, int(np.ceil(b)))):
+                m[i, j] = min(b, j + 1) - max(a, j)
+        return m / m.sum(1, keepdims=True)
+    return np.einsum("ij,jkc,lk->ilc", weights(h), img, weights(w))
+
+
+def upright_crop(img, crop):
+    # img as LIBERO stores it (OpenGL order): rotate to upright, then rynn's data.crop box in fractions.
+    img = img[::-1, ::-1]
+    if not crop:
+        return img
+    top, left, hh, ww = crop
+    H, W = img.shape[:2]
+    y0, x0 = round(top * H), round(left * W)
+    return img[y0:min(H, round((top + hh) * H)), x0:min(W, round((left + ww) * W))]
 
 
 def read_codebook(path):
@@ -71,9 +91,11 @@ def main():
     ap.add_argument("data_dir")
     ap.add_argument("--size", type=int, default=64)
     ap.add_argument("--k", type=int, default=5)
+    ap.add_argument("--crop", default="", help="top,left,height,width: the frames cut as data.crop before the resize")
     ap.add_argument("--codes", default="")
     ap.add_argument("--codebook", default="", help="the tokenizer's vq.safetensors: ridge on the code vectors too")
     a = ap.parse_args()
+    a.crop = [float(v) for v in a.crop.split(",")] if a.crop else None
     files = sorted(f for f in os.listdir(a.data_dir) if f.endswith(".hdf5"))
     if not files:
         sys.exit(f"{a.data_dir}: no .hdf5 files")
@@ -87,7 +109,8 @@ def main():
                 if len(close) == 0:
                     continue
                 grasps.append(np.asarray(g["obs/ee_pos"])[close[0]])
-                frames.append(area_resize(np.asarray(g["obs/agentview_rgb"][0], dtype=np.float64), a.size))
+                img = upright_crop(np.asarray(g["obs/agentview_rgb"][0], dtype=np.float64), a.crop)
+                frames.append(area_resize(img, a.size))
     grasps = np.array(grasps)
     n = len(grasps)
     x = np.array([f.ravel() / 255.0 for f in frames])
