@@ -8,6 +8,7 @@
 
 #include "apps/command.h"
 #include "core/check.h"
+#include "core/safetensors.h"
 #include "core/threading.h"
 #include "eval/report.h"
 #include "eval/rollout_eval.h"
@@ -59,7 +60,7 @@ class Predictor : public rynn::eval::FramePredictor, public rynn::eval::FrameRef
 int run(const std::vector<std::string>& argv) {
   using namespace rynn;
   app::Args a("eval", argv, {"--suite", "--tasks", "--trials", "--head", "--out", "--videos", "--replan", "--threads", "--open-loop",
-                                 "--open-loop-stride", "--open-loop-until", "--starts", "--decode", "--gripper"},
+                                 "--open-loop-stride", "--open-loop-until", "--open-loop-dump", "--starts", "--decode", "--gripper"},
               {"--wm-only", "--policy-only", "--blind"});
   if (a.positional().size() != 1) throw_error("rynn eval: expected one RUN_DIR (see rynn eval --help)");
   const std::string starts = a.get("--starts", "eval");  // checked before any work
@@ -111,20 +112,33 @@ int run(const std::vector<std::string>& argv) {
     auto per_task = [&](const std::vector<int64_t>& v) { return train::spread_over_instructions(episodes(), v, n_open_loop); };
     set_num_threads(0);
     nlohmann::json ol;
+    const std::string dump_path = a.get("--open-loop-dump", "");
+    std::string dump;  // JSON lines: every compared chunk of the policy and of the median trajectory
+    auto add_dump = [&](const char* split, const char* who, const train::OpenLoopStats& st) {
+      for (const auto& r : st.records)
+        dump += nlohmann::json{{"split", split}, {"predictor", who}, {"episode", r.episode}, {"t", r.t},
+                               {"pred", r.pred}, {"truth", r.truth}}.dump() + "\n";
+    };
     if (!fs::exists(cfg.data.path)) {  // a run directory copied without its dataset: the closed loop needs none
       std::fprintf(stderr, "warning: %s: no dataset, so no open-loop action error (--open-loop 0 silences this)\n",
                    cfg.data.path.c_str());
     } else {
       for (auto [name, ids] : {std::pair{"val", per_task(run.val_episodes)}, std::pair{"train", per_task(run.train_episodes)}}) {
         if (ids.empty()) continue;
-        ol[name] = train::open_loop_json(train::open_loop_actions(run, episodes(), ids, ol_stride, {head, 0, a.has("--blind"), decode, levels}, ol_until));
+        const auto st = train::open_loop_actions(run, episodes(), ids, ol_stride,
+                                                 {head, 0, a.has("--blind"), decode, levels}, ol_until, !dump_path.empty());
+        ol[name] = train::open_loop_json(st);
         ol[name]["episodes"] = ids;
         // The floor a policy must beat: the training episodes' median trajectory, blind to every observation.
-        auto mt = train::median_trajectory_error(episodes(), run.train_episodes, ids, *run.tok.action_bins,
-                                                 train::open_loop_options(run, ol_stride, ol_until, levels));
+        auto mo = train::open_loop_options(run, ol_stride, ol_until, levels);
+        mo.keep_chunks = !dump_path.empty();
+        auto mt = train::median_trajectory_error(episodes(), run.train_episodes, ids, *run.tok.action_bins, mo);
+        add_dump(name, "policy", st);
+        add_dump(name, "median_trajectory", mt);
         ol[name]["median_trajectory"] = {{"l1", mt.l1}, {"l1_first", mt.l1_first}, {"l1_per_dim", mt.l1_per_dim}};
       }
     }
+    if (!dump_path.empty()) write_file_atomic(dump_path, dump);
     if (!ol.empty()) {
       rep.meta["open_loop"] = ol;
       summary["open_loop_l1"] = ol.contains("val") ? ol["val"]["l1"] : ol["train"]["l1"];
@@ -237,7 +251,8 @@ int run(const std::vector<std::string>& argv) {
 RYNN_COMMAND("eval", "evaluate a trained run: success rate, world-model metrics, Hz -> report.{json,md}",
              "usage: rynn eval RUN_DIR [--suite S] [--tasks 0,3] [--trials N] [--head continuous|discrete]\n"
              "                 [--wm-only | --policy-only] [--blind] [--replan n] [--videos N] [--threads 2] [--open-loop 4]\n"
-             "                 [--open-loop-stride 5] [--open-loop-until T] [--starts eval|train|val]\n"
+             "                 [--open-loop-stride 5] [--open-loop-until T] [--open-loop-dump FILE.jsonl]\n"
+             "                 [--starts eval|train|val]\n"
              "                 [--decode auto|parallel|causal] [--gripper levels|binary]\n"
              "                 [--out DIR]\n"
              "Closed loop (LIBERO protocol): per task N trials from the fixed initial states, 10 wait steps, then\n"
@@ -261,7 +276,8 @@ RYNN_COMMAND("eval", "evaluate a trained run: success rate, world-model metrics,
              "gripper agreement after --gripper's snapping; 0: skip), in report.json under meta.open_loop, with\n"
              "the error of the training episodes' median trajectory on the same chunks (median_trajectory: the floor\n"
              "for a policy that sees nothing). --open-loop-until T compares only\n"
-             "chunks that start before step T (where tasks sharing a scene differ by their instruction alone).\n"
+             "chunks that start before step T (where tasks sharing a scene differ by their instruction alone).\n"             "--open-loop-dump FILE: every compared chunk as a JSON line {split, predictor (policy or\n"
+             "median_trajectory), episode, t, pred, truth} (K x D raw actions).\n"
              "Writes report.json, report.md, plots/ and videos/ into RUN_DIR (or --out).",
              run);
 

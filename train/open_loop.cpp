@@ -53,6 +53,11 @@ OpenLoopStats compare_chunks(const std::vector<data::Episode>& eps, const std::v
         if (D == 7) agree += snap_gripper(pred[k][6], opt.gripper_levels) == snap_gripper(truth[6], opt.gripper_levels);
       }
       ++s.chunks;
+      if (opt.keep_chunks) {
+        ChunkRecord r{id, t, pred, {}};
+        for (int64_t k = 0; k < K; ++k) r.truth.emplace_back(e.actions.begin() + (t + k) * D, e.actions.begin() + (t + k + 1) * D);
+        s.records.push_back(std::move(r));
+      }
     }
   }
   if (s.chunks == 0) return s;
@@ -120,8 +125,9 @@ OpenLoopOptions open_loop_options(const LoadedRun& run, int64_t stride, int64_t 
 
 OpenLoopStats open_loop_actions(const LoadedRun& run, const std::vector<data::Episode>& eps,
                                 const std::vector<int64_t>& ids, int64_t stride, const ModelPolicyOptions& opt,
-                                int64_t until) {
-  const OpenLoopOptions o = open_loop_options(run, stride, until, opt.gripper_levels);
+                                int64_t until, bool keep_chunks) {
+  OpenLoopOptions o = open_loop_options(run, stride, until, opt.gripper_levels);
+  o.keep_chunks = keep_chunks;
   ModelPolicyOptions po = opt;
   po.episode_frames = true;  // eps went through load_episodes: cropped and resized once already
   return open_loop_error(eps, ids, *run.tok.action_bins, o, [&](const data::Episode& e) -> ChunkPredictor {

@@ -22,6 +22,12 @@ namespace rynn::train {
 // The stride `rynn eval --open-loop` compares at (written into report.json with the numbers).
 constexpr int64_t kOpenLoopStride = 5;
 
+// One compared chunk, kept when OpenLoopOptions::keep_chunks: raw (unnormalised) K x D values.
+struct ChunkRecord {
+  int64_t episode = 0, t = 0;
+  std::vector<std::vector<float>> pred, truth;
+};
+
 struct OpenLoopStats {
   int64_t stride = 0;               // every stride-th step of each episode
   int64_t until = 0;                // only chunks starting before this step (0: the whole episode)
@@ -31,6 +37,7 @@ struct OpenLoopStats {
   double l1_first = 0;              // mean over dims of the chunk's first action only
   double gripper_agree = 0;         // fraction of the K x chunks gripper commands equal to the recorded one, both
                                     // snapped to OpenLoopOptions::gripper_levels (empty: by sign) (D = 7)
+  std::vector<ChunkRecord> records; // every compared chunk, in order, when OpenLoopOptions::keep_chunks
 };
 
 // One chunk predictor: called with the history's observations in order, the last call's K x D raw chunk counts.
@@ -44,6 +51,7 @@ struct OpenLoopOptions {
                          // tasks that share a scene differ by their instruction alone
   bool wrist = true;     // fill Observation::wrist
   std::vector<float> gripper_levels;  // the commands gripper_agree tells apart (snap_gripper; empty: -1 / +1 by sign)
+  bool keep_chunks = false;           // fill OpenLoopStats::records
 };
 
 // make(e) returns a fresh predictor (empty history) for episode e; called once per compared chunk.
@@ -67,7 +75,7 @@ OpenLoopOptions open_loop_options(const LoadedRun& run, int64_t stride, int64_t 
 // A trained run's policy (opt: its head and blind setting; replan is not used), K, M and wrist of its config.
 OpenLoopStats open_loop_actions(const LoadedRun& run, const std::vector<data::Episode>& eps,
                                 const std::vector<int64_t>& ids, int64_t stride, const ModelPolicyOptions& opt = {},
-                                int64_t until = 0);
+                                int64_t until = 0, bool keep_chunks = false);
 nlohmann::json open_loop_json(const OpenLoopStats& s);
 
 // Up to n of ids, taken in turn from each instruction (first-seen order; ids in their order within one), so a

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <thread>
 #include <algorithm>
@@ -148,9 +149,43 @@ TEST(EvalCli, ReportHasTheOpenLoopActionErrorOfHeldOutAndTrainingEpisodes) {
   EXPECT_FALSE(j0.at("meta").contains("open_loop"));
   EXPECT_TRUE(j0.at("success_rate").is_number());
   // --trials 0: the open-loop probe alone, no closed loop in the report.
-  ASSERT_EQ(sh(bin() + " eval " + run.string() + " --policy-only --trials 0 --open-loop 1 --out " + out.string()), 0);
+  const fs::path dump = work() / "open_loop_dump.jsonl";
+  ASSERT_EQ(sh(bin() + " eval " + run.string() + " --policy-only --trials 0 --open-loop 1 --out " + out.string() +
+               " --open-loop-dump " + dump.string()),
+            0);
   auto jt = nlohmann::json::parse(std::ifstream(out / "report.json"));
   EXPECT_GT(jt.at("open_loop_l1").get<double>(), 0.0);
+  // --open-loop-dump: every compared chunk of the policy and of the median trajectory, one JSON line each. The
+  // two predictors see the same recorded chunk; the median trajectory, blind, predicts the same at the same t.
+  {
+    std::ifstream in(dump);
+    std::map<std::string, nlohmann::json> truth;        // split/episode/t -> recorded chunk
+    std::map<int64_t, nlohmann::json> median_at;         // t -> the median trajectory's chunk
+    int64_t lines = 0, policy = 0, differs = 0;
+    for (std::string l; std::getline(in, l); ++lines) {
+      auto r = nlohmann::json::parse(l);
+      const std::string key = r.at("split").get<std::string>() + "/" + std::to_string(r.at("episode").get<int64_t>()) +
+                              "/" + std::to_string(r.at("t").get<int64_t>());
+      ASSERT_EQ(r.at("pred").size(), r.at("truth").size()) << l;
+      ASSERT_EQ(r.at("pred").at(0).size(), 7u) << l;
+      if (truth.count(key)) EXPECT_EQ(truth[key], r.at("truth")) << key;
+      truth[key] = r.at("truth");
+      if (r.at("predictor") == "median_trajectory") {
+        const int64_t t = r.at("t");
+        if (median_at.count(t)) EXPECT_EQ(median_at[t], r.at("pred")) << "t " << t;
+        median_at[t] = r.at("pred");
+      } else {
+        EXPECT_EQ(r.at("predictor"), "policy");
+        ++policy;
+        differs += r.at("pred") != r.at("truth");
+      }
+    }
+    const int64_t chunks = jt.at("meta").at("open_loop").at("val").at("chunks").get<int64_t>() +
+                           jt.at("meta").at("open_loop").at("train").at("chunks").get<int64_t>();
+    EXPECT_EQ(policy, chunks);
+    EXPECT_EQ(lines, 2 * chunks);
+    EXPECT_GT(differs, 0);
+  }
   EXPECT_TRUE(jt.at("success_rate").is_null()) << jt.dump();
   EXPECT_TRUE(jt.at("suites").empty()) << jt.dump();
   EXPECT_FALSE(jt.contains("protocol")) << jt.dump();
