@@ -29,7 +29,7 @@ struct DataConfig {
 };
 
 struct VqConfig {
-  std::string dir = "";  // tokenizer directory; empty: <parent of data.path>/tokenizer_<basename of data.path>_<image_size>
+  std::string dir = "";  // tokenizer directory; empty: <parent of data.path>/tokenizer_<basename of data.path>_<image_size>[_crop<t>-<l>-<h>-<w>]
   int64_t grid = 8;      // codes per side (image_size / grid = downsampling)
   int64_t codebook = 512;
   int64_t code_dim = 64;

@@ -372,7 +372,14 @@ std::string vq_dir(const RunConfig& cfg) {
   fs::path d = fs::path(cfg.data.path);
   std::string base = d.filename().string();
   if (base.empty()) base = d.parent_path().filename().string();
-  return (d.parent_path() / ("tokenizer_" + base + "_" + std::to_string(cfg.data.image_size))).string();
+  std::string name = "tokenizer_" + base + "_" + std::to_string(cfg.data.image_size);
+  if (!cfg.data.crop.whole()) {  // a cropped view gets a tokenizer of its own, not the whole frame's
+    char box[96];
+    std::snprintf(box, sizeof box, "_crop%g-%g-%g-%g", cfg.data.crop.top, cfg.data.crop.left, cfg.data.crop.height,
+                  cfg.data.crop.width);
+    name += box;
+  }
+  return (d.parent_path() / name).string();
 }
 
 bool image_tokenizer_present(const RunConfig& cfg) { return fs::exists(fs::path(vq_dir(cfg)) / "vq.json"); }

@@ -204,23 +204,35 @@ TEST(DataTokens, AllEpisodesGiveOneLineEachWithTheTokenIds) {
   EXPECT_EQ(n_codes, 16);
 }
 
-// data.crop reaches the samples: the front view's codes change, the wrist view's do not; the tokenizer (trained
-// once, by whichever run came first) warns the run whose box differs from its own.
-TEST(DataTokens, CropChangesTheFrontCodesOnly) {
+// data.crop reaches the samples: with the whole frame's tokenizer the front view's codes change and the wrist
+// view's do not, and the run is warned that the tokenizer saw other frames; left to itself a cropped run trains a
+// tokenizer of its own (vq.dir's default names the box), which records the box.
+TEST(DataTokens, CropChangesTheFrontCodesOnlyAndGetsItsOwnTokenizer) {
+  const std::string box = " data.crop.top=0.25 data.crop.left=0.25 data.crop.height=0.5 data.crop.width=0.5";
   Result whole = tokens("--episode 0 --t 0 --out " + (work() / "whole.png").string());
-  Result crop = tokens("--episode 0 --t 0 data.crop.top=0.25 data.crop.left=0.25 data.crop.height=0.5 "
-                       "data.crop.width=0.5 --out " + (work() / "crop.png").string());
   ASSERT_EQ(whole.rc, 0) << whole.err;
-  ASSERT_EQ(crop.rc, 0) << crop.err;
-  json a = json::parse(whole.out), b = json::parse(crop.out);
+  const fs::path whole_vq = work() / "tokenizer_data_32";
+  ASSERT_TRUE(fs::exists(whole_vq / "vq.json")) << whole.err;
+  Result shared = tokens("--episode 0 --t 0" + box + " vq.dir=" + whole_vq.string() + " --out " +
+                         (work() / "shared.png").string());
+  ASSERT_EQ(shared.rc, 0) << shared.err;
+  json a = json::parse(whole.out), b = json::parse(shared.out);
   ASSERT_EQ(a["segments"][3]["name"], "front t");
   ASSERT_EQ(a["segments"][4]["name"], "wrist t");
   EXPECT_NE(a["segments"][3]["token_ids"], b["segments"][3]["token_ids"]);
   EXPECT_EQ(a["segments"][4]["token_ids"], b["segments"][4]["token_ids"]);
   EXPECT_EQ(a["segments"][2]["token_ids"], b["segments"][2]["token_ids"]);  // state
-  const bool warned_whole = whole.err.find("tokenizer: warning:") != std::string::npos;
-  const bool warned_crop = crop.err.find("tokenizer: warning:") != std::string::npos;
-  EXPECT_NE(warned_whole, warned_crop) << whole.err << "\n---\n" << crop.err;
+  EXPECT_EQ(whole.err.find("tokenizer: warning:"), std::string::npos) << whole.err;
+  EXPECT_NE(shared.err.find("tokenizer: warning: " + whole_vq.string() + " was trained on front frames cropped to "
+                            "[0.0,0.0,1.0,1.0]; this run crops them to [0.25,0.25,0.5,0.5]"),
+            std::string::npos)
+      << shared.err;
+  Result own = tokens("--episode 0 --t 0" + box + " --out " + (work() / "own.png").string());
+  ASSERT_EQ(own.rc, 0) << own.err;
+  const fs::path own_vq = work() / "tokenizer_data_32_crop0.25-0.25-0.5-0.5";
+  ASSERT_TRUE(fs::exists(own_vq / "vq_train.json")) << own.err;
+  EXPECT_EQ(json::parse(slurp(own_vq / "vq_train.json"))["front_crop"], json({0.25, 0.25, 0.5, 0.5}));
+  EXPECT_EQ(own.err.find("tokenizer: warning:"), std::string::npos) << own.err;
 }
 
 TEST(DataTokens, BadArgumentsFailWithOneLine) {
