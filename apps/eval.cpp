@@ -276,7 +276,8 @@ RYNN_COMMAND("eval", "evaluate a trained run: success rate, world-model metrics,
              "gripper agreement after --gripper's snapping; 0: skip), in report.json under meta.open_loop, with\n"
              "the error of the training episodes' median trajectory on the same chunks (median_trajectory: the floor\n"
              "for a policy that sees nothing). --open-loop-until T compares only\n"
-             "chunks that start before step T (where tasks sharing a scene differ by their instruction alone).\n"             "--open-loop-dump FILE: every compared chunk as a JSON line {split, predictor (policy or\n"
+             "chunks that start before step T (where tasks sharing a scene differ by their instruction alone).\n"
+             "--open-loop-dump FILE: every compared chunk as a JSON line {split, predictor (policy or\n"
              "median_trajectory), episode, t, pred, truth} (K x D raw actions).\n"
              "Writes report.json, report.md, plots/ and videos/ into RUN_DIR (or --out).",
              run);

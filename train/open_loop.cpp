@@ -55,7 +55,8 @@ OpenLoopStats compare_chunks(const std::vector<data::Episode>& eps, const std::v
       ++s.chunks;
       if (opt.keep_chunks) {
         ChunkRecord r{id, t, pred, {}};
-        for (int64_t k = 0; k < K; ++k) r.truth.emplace_back(e.actions.begin() + (t + k) * D, e.actions.begin() + (t + k + 1) * D);
+        for (int64_t k = 0; k < K; ++k)
+          r.truth.emplace_back(e.actions.begin() + (t + k) * D, e.actions.begin() + (t + k + 1) * D);
         s.records.push_back(std::move(r));
       }
     }
