@@ -31,8 +31,7 @@ std::vector<uint8_t> resize_frames(const std::vector<uint8_t>& frames, int64_t T
 }
 
 PixelBox crop_pixels(const CropBox& b, int H, int W) {
-  if (!(b.top >= 0 && b.left >= 0 && b.height > 0 && b.width > 0 && b.top + b.height <= 1 + 1e-9 &&
-        b.left + b.width <= 1 + 1e-9))
+  if (!b.inside())
     throw_error("crop [top ", b.top, ", left ", b.left, ", height ", b.height, ", width ", b.width,
                 "] must lie inside the frame (fractions, top + height <= 1, left + width <= 1)");
   PixelBox p;
@@ -46,9 +45,10 @@ PixelBox crop_pixels(const CropBox& b, int H, int W) {
   return p;
 }
 
-std::vector<uint8_t> crop_frames(const std::vector<uint8_t>& frames, int64_t T, int H, int W, const CropBox& box) {
+namespace {
+// The pixels of box p of every frame: (T,H,W,3) -> (T,p.h,p.w,3).
+std::vector<uint8_t> cut(const std::vector<uint8_t>& frames, int64_t T, int H, int W, const PixelBox& p) {
   RYNN_CHECK(frames.size() == size_t(T) * H * W * 3) << frames.size() << " bytes for " << T << "x" << H << "x" << W << "x3";
-  const PixelBox p = crop_pixels(box, H, W);
   std::vector<uint8_t> out(size_t(T) * p.h * p.w * 3);
   for (int64_t t = 0; t < T; ++t)
     for (int r = 0; r < p.h; ++r) {
@@ -56,6 +56,19 @@ std::vector<uint8_t> crop_frames(const std::vector<uint8_t>& frames, int64_t T, 
       std::copy(src, src + size_t(p.w) * 3, out.data() + (size_t(t) * p.h + r) * p.w * 3);
     }
   return out;
+}
+}  // namespace
+
+std::vector<uint8_t> crop_frames(const std::vector<uint8_t>& frames, int64_t T, int H, int W, const CropBox& box) {
+  return cut(frames, T, H, W, crop_pixels(box, H, W));
+}
+
+std::vector<uint8_t> crop_resize_frames(const std::vector<uint8_t>& frames, int64_t T, int H, int W, const CropBox& box,
+                                        int h, int w) {
+  RYNN_CHECK(frames.size() == size_t(T) * H * W * 3) << frames.size() << " bytes for " << T << "x" << H << "x" << W << "x3";
+  if (box.whole()) return H == h && W == w ? frames : resize_frames(frames, T, H, W, h, w);
+  const PixelBox p = crop_pixels(box, H, W);
+  return resize_frames(cut(frames, T, H, W, p), T, p.h, p.w, h, w);
 }
 
 }  // namespace rynn::data

@@ -58,21 +58,16 @@ Episode resize(const Episode& e, int h, int w) {
 
 Episode crop_resize(const Episode& e, const CropBox& box, int h, int w) {
   if (box.whole() || e.front.empty()) return resize(e, h, w);
-  // Wrist frames share the episode's one (height, width); bring them to h x w first, then crop the front.
   Episode o = e;
-  o.wrist = e.wrist.empty() ? e.wrist : resize_frames(e.wrist, e.length, e.height, e.width, h, w);
-  const PixelBox p = crop_pixels(box, e.height, e.width);
-  o.front = resize_frames(crop_frames(e.front, e.length, e.height, e.width, box), e.length, p.h, p.w, h, w);
+  o.front = crop_resize_frames(e.front, e.length, e.height, e.width, box, h, w);
+  o.wrist = e.wrist.empty() ? e.wrist : crop_resize_frames(e.wrist, e.length, e.height, e.width, {}, h, w);
   o.height = h;
   o.width = w;
   return o;
 }
 
 std::vector<uint8_t> crop_resize_frame(const std::vector<uint8_t>& img, int H, int W, const CropBox& box, int h, int w) {
-  RYNN_CHECK(img.size() == size_t(H) * W * 3) << img.size() << " bytes for " << H << "x" << W << "x3";
-  if (box.whole()) return H == h && W == w ? img : resize_frames(img, 1, H, W, h, w);
-  const PixelBox p = crop_pixels(box, H, W);
-  return resize_frames(crop_frames(img, 1, H, W, box), 1, p.h, p.w, h, w);
+  return crop_resize_frames(img, 1, H, W, box, h, w);
 }
 
 nlohmann::json crop_to_json(const CropBox& b) { return nlohmann::json::array({b.top, b.left, b.height, b.width}); }

@@ -158,7 +158,7 @@ void RunConfig::validate(const std::string& where) const {
   if (model.image_pos == "learned_2d" && !sequence.row_breaks)
     throw_error(where, ": model.image_pos: learned_2d counts an image code's row from the row breaks, so it needs "
                 "sequence.row_breaks: true");
-  if (data.crop.top + data.crop.height > 1 + 1e-9 || data.crop.left + data.crop.width > 1 + 1e-9)
+  if (!data.crop.inside())
     throw_error(where, ": data.crop: top + height (", data.crop.top + data.crop.height, ") and left + width (",
                 data.crop.left + data.crop.width, ") must be at most 1: the box must lie inside the frame");
   if (data.image_size % vq.grid != 0)
