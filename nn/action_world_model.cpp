@@ -1,5 +1,7 @@
 #include "nn/action_world_model.h"
 
+#include <cmath>
+
 #include "core/check.h"
 #include "core/ops/elementwise.h"
 #include "core/ops/loss.h"
@@ -112,7 +114,16 @@ ActionWorldModelLosses ActionWorldModel::forward(const ActionWorldModelBatch& b,
       Tensor hidden = index_select(o.hidden, 0, idx);  // (n, T, d_model)
       Tensor pred = action_head->forward(hidden, head_context(b.ids, rows, plen), drop_rng, state,
                                          head_text(b.ids, rows, plen, hidden));
-      L.l1 = l1_loss(pred, index_select(b.actions, 0, idx));
+      Tensor target = index_select(b.actions, 0, idx);  // (n, K, D)
+      L.l1 = l1_loss(pred, target);
+      {
+        const int64_t K = cfg_.head.chunk, D = cfg_.head.action_dim;
+        Tensor p = pred.contiguous(), t = target.contiguous();
+        L.l1_dim.assign(D, 0.0);
+        for (int64_t i = 0; i < n * K; ++i)
+          for (int64_t d = 0; d < D; ++d) L.l1_dim[d] += std::abs(p.data()[i * D + d] - t.data()[i * D + d]);
+        for (auto& v : L.l1_dim) v /= double(n * K);
+      }
       L.total = add(L.total, scale(L.l1, cfg_.alpha));
     }
   }

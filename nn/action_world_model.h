@@ -43,6 +43,9 @@ struct ActionWorldModelBatch {
 struct ActionWorldModelLosses {
   Tensor total, action_ce, image_ce, l1;  // scalars (0 when the count is 0)
   int64_t action_tokens = 0, image_tokens = 0, l1_samples = 0;
+  // The L1 of the continuous chunk per action dimension (D values; empty without samples): mean over the l1_samples
+  // rows and K steps of |pred - target|, for the log (their mean is l1). Not differentiated.
+  std::vector<double> l1_dim;
 };
 
 class ActionWorldModel : public Module {

@@ -41,9 +41,10 @@ tok::Frame encode_frame(const LoadedRun& run, const sim::Observation& obs, bool 
 
 PolicyPixels policy_pixels(const RunConfig& cfg, const sim::Observation& obs, bool episode_frames) {
   const int size = (int)cfg.data.image_size;
-  if (episode_frames)
+  if (episode_frames) {
     RYNN_CHECK(obs.height == size && obs.width == size)
         << "episode frames are " << obs.height << "x" << obs.width << ", data.image_size is " << size;
+  }
   PolicyPixels px;
   px.front = data::crop_resize_frame(obs.front, obs.height, obs.width, episode_frames ? data::CropBox{} : cfg.data.crop,
                                      size, size);

@@ -278,6 +278,11 @@ TrainResult run_training(const RunConfig& cfg, const TrainOptions& opt) {
     dist.allreduce_sum(parts);
     double la = counts[0] > 0 ? parts[0] / counts[0] : 0, li = counts[1] > 0 ? parts[1] / counts[1] : 0,
            ll = counts[2] > 0 ? parts[2] / counts[2] : 0;
+    // The chunk's L1 per action dimension (global mean over the VLA rows), to see which dimension is not learnt.
+    std::vector<double> l1_dim(b.action_dim, 0.0);
+    for (size_t d = 0; d < L.l1_dim.size() && d < l1_dim.size(); ++d) l1_dim[d] = L.l1_dim[d] * L.l1_samples;
+    dist.allreduce_sum(l1_dim);
+    for (auto& v : l1_dim) v = counts[2] > 0 ? v / counts[2] : 0.0;
     double total = cfg.train.action_weight * la + cfg.train.image_weight * li + cfg.model.alpha * ll;
     float gnorm = clip_grad_norm(params, (float)cfg.train.clip);
     float lr = sched.at(step);
@@ -302,7 +307,7 @@ TrainResult run_training(const RunConfig& cfg, const TrainOptions& opt) {
     const int64_t done = step + 1;
     if (dist.is_root() && (done % cfg.train.log_every == 0 || done == cfg.train.steps)) {
       nlohmann::json j{{"step", done},   {"loss", total},      {"loss_action", la}, {"loss_image", li},
-                       {"loss_l1", ll},  {"lr", lr},           {"grad_norm", gnorm},
+                       {"loss_l1", ll},  {"loss_l1_dim", l1_dim}, {"lr", lr}, {"grad_norm", gnorm},
                        {"tokens_per_s", counts[3] / step_s},  {"step_ms", 1000 * step_s},
                        {"data_ms", 1000 * std::chrono::duration<double>(t1 - t0).count()},
                        {"action_tokens", (int64_t)counts[4]}, {"image_tokens", (int64_t)counts[5]}};

@@ -90,5 +90,9 @@ TEST(ActionWorldModel, LossesMatchAHandComputation) {
   double l1 = 0;
   for (int i = 0; i < 6; ++i) l1 += std::fabs(p[i] - y[i]) / 6.0;
   EXPECT_NEAR(L.l1.item(), l1, 1e-5);
+  // Per dimension (row 0 only: sample 1 is a WM row): mean over the K = 2 steps of |pred - target| of that dim.
+  ASSERT_EQ(L.l1_dim.size(), 3u);
+  for (int d = 0; d < 3; ++d)
+    EXPECT_NEAR(L.l1_dim[d], (std::fabs(p[d] - y[d]) + std::fabs(p[3 + d] - y[3 + d])) / 2.0, 1e-5) << "dim " << d;
   EXPECT_NEAR(L.total.item(), a + im + 10.0 * l1, 1e-4);
 }

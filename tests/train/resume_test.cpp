@@ -69,6 +69,13 @@ TEST(TrainCli, KilledRunResumesToTheSameNumbers) {
   ASSERT_EQ(sh(bin() + " train " + cfg + common() + " name=straight"), 0);
   auto ref = metrics(work() / "runs" / "straight");
   ASSERT_EQ(ref.size(), 20u);
+  // Each line splits the chunk's L1 per action dimension; their mean is loss_l1 (both 0 in an all-WM batch).
+  for (const auto& j : ref) {
+    ASSERT_TRUE(j.contains("loss_l1_dim") && j["loss_l1_dim"].size() == 7u) << j.dump();
+    double mean = 0;
+    for (const auto& v : j["loss_l1_dim"]) mean += v.get<double>() / 7.0;
+    EXPECT_NEAR(mean, j["loss_l1"].get<double>(), 1e-5 + 1e-5 * j["loss_l1"].get<double>()) << j.dump();
+  }
   // Second run: SIGKILL once it has passed the step-10 checkpoint, then --resume.
   pid_t pid = fork();
   if (pid == 0) {
@@ -87,9 +94,11 @@ TEST(TrainCli, KilledRunResumesToTheSameNumbers) {
   ASSERT_EQ(sh(bin() + " train " + cfg + common() + " name=killed --resume"), 0);
   auto got = metrics(run);
   ASSERT_EQ(got.size(), ref.size());
-  for (size_t i = 0; i < ref.size(); ++i)
+  for (size_t i = 0; i < ref.size(); ++i) {
     for (const char* k : {"step", "loss", "loss_action", "loss_image", "loss_l1", "lr", "grad_norm"})
       EXPECT_EQ(got[i][k].get<double>(), ref[i][k].get<double>()) << "line " << i << " key " << k;
+    EXPECT_EQ(got[i]["loss_l1_dim"], ref[i]["loss_l1_dim"]) << "line " << i;
+  }
 }
 
 // The open-loop action error of rynn eval on the run trained above: held-out and training episodes, disjoint,
@@ -168,11 +177,15 @@ TEST(EvalCli, ReportHasTheOpenLoopActionErrorOfHeldOutAndTrainingEpisodes) {
                               "/" + std::to_string(r.at("t").get<int64_t>());
       ASSERT_EQ(r.at("pred").size(), r.at("truth").size()) << l;
       ASSERT_EQ(r.at("pred").at(0).size(), 7u) << l;
-      if (truth.count(key)) EXPECT_EQ(truth[key], r.at("truth")) << key;
+      if (truth.count(key)) {
+        EXPECT_EQ(truth[key], r.at("truth")) << key;
+      }
       truth[key] = r.at("truth");
       if (r.at("predictor") == "median_trajectory") {
         const int64_t t = r.at("t");
-        if (median_at.count(t)) EXPECT_EQ(median_at[t], r.at("pred")) << "t " << t;
+        if (median_at.count(t)) {
+          EXPECT_EQ(median_at[t], r.at("pred")) << "t " << t;
+        }
         median_at[t] = r.at("pred");
       } else {
         EXPECT_EQ(r.at("predictor"), "policy");
