@@ -36,7 +36,7 @@ RYNN_COMMAND("train", "train the action-world model from a config file",
              "usage: rynn train CONFIG [key.sub=value ...] [--out RUN_DIR] [--resume] [--quiet]\n"
              "       rynn train --help-config      every config key with its default\n"
              "Trains on the VLA/world-model mix with loss CE_action + CE_image + alpha * L1 and writes\n"
-             "<out_dir>/<name>/ (or --out): config.yaml, metrics.jsonl, checkpoints/, plots/loss.png.\n"
+             "<out_dir>/<name>/ (or --out): config.yaml, metrics.jsonl, checkpoints/, plots/loss.png (and plots/l1_per_dim.png).\n"
              "Missing data (data.generate_suite) and a missing image tokenizer are made on first use.\n"
              "--resume continues the run from its last checkpoint to the same numbers as an uninterrupted run.\n"
              "Under mpirun -np R the global batch is split over R ranks (data parallel); rank 0 writes.\n"

@@ -19,7 +19,8 @@ std::string fmt(double v) {
     std::snprintf(b, sizeof b, "%.3g", v);
   return b;
 }
-const cv::Scalar kColours[] = {{180, 119, 31}, {14, 127, 255}, {44, 160, 44}, {40, 39, 214}, {189, 103, 148}, {75, 86, 140}};
+const cv::Scalar kColours[] = {{180, 119, 31}, {14, 127, 255}, {44, 160, 44}, {40, 39, 214}, {189, 103, 148}, {75, 86, 140},
+                                {194, 119, 227}, {127, 127, 127}, {34, 189, 188}, {207, 190, 23}};  // tab10 (BGR)
 }  // namespace
 
 void line_plot(const std::string& path, const std::vector<Series>& series, const PlotOptions& opt) {
@@ -61,7 +62,7 @@ void line_plot(const std::string& path, const std::vector<Series>& series, const
   int legend_y = T + 18;
   for (size_t si = 0; si < series.size(); ++si) {
     const auto& s = series[si];
-    cv::Scalar c = kColours[si % 6];
+    cv::Scalar c = kColours[si % (sizeof kColours / sizeof kColours[0])];
     std::vector<cv::Point> pts;
     for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i)
       if (std::isfinite(s.y[i]) && !(opt.log_y && s.y[i] <= 0)) pts.push_back({px(s.x[i]), py(s.y[i])});

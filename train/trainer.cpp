@@ -96,9 +96,15 @@ void truncate_metrics(const fs::path& path, int64_t last_step) {
   write_file_atomic(path.string(), kept);
 }
 
+// plots/loss.png (the four losses) and plots/l1_per_dim.png (loss_l1_dim, one line per action dimension, each
+// point the mean of 10 logged lines: a single batch's per-dimension L1 is noisy).
 void write_loss_plot(const fs::path& run_dir) {
   std::ifstream in(run_dir / "metrics.jsonl");
   std::vector<Series> s{{"loss", {}, {}}, {"loss_action", {}, {}}, {"loss_image", {}, {}}, {"loss_l1", {}, {}}};
+  std::vector<Series> dims;
+  std::vector<double> acc;
+  double acc_step = 0;
+  int acc_n = 0;
   std::string line;
   while (std::getline(in, line)) {
     try {
@@ -108,11 +114,33 @@ void write_loss_plot(const fs::path& run_dir) {
           ser.x.push_back(j["step"].get<double>());
           ser.y.push_back(j[ser.name].get<double>());
         }
+      if (!j.contains("loss_l1_dim") || !j["loss_l1_dim"].is_array() || j["loss_l1_dim"].empty()) continue;
+      const auto& v = j["loss_l1_dim"];
+      if (dims.empty()) {
+        static const char* kNames[7] = {"x", "y", "z", "rot x", "rot y", "rot z", "gripper"};
+        for (size_t d = 0; d < v.size(); ++d)
+          dims.push_back({v.size() == 7 ? kNames[d] : "dim " + std::to_string(d), {}, {}});
+        acc.assign(v.size(), 0.0);
+      }
+      if (v.size() != dims.size()) continue;
+      for (size_t d = 0; d < v.size(); ++d) acc[d] += v[d].get<double>();
+      acc_step = j["step"].get<double>();
+      if (++acc_n == 10) {
+        for (size_t d = 0; d < dims.size(); ++d) {
+          dims[d].x.push_back(acc_step);
+          dims[d].y.push_back(acc[d] / acc_n);
+          acc[d] = 0;
+        }
+        acc_n = 0;
+      }
     } catch (const std::exception&) {
     }
   }
   fs::create_directories(run_dir / "plots");
   line_plot((run_dir / "plots" / "loss.png").string(), s, {"training loss", "step", "loss", true});
+  if (!dims.empty() && !dims[0].x.empty())
+    line_plot((run_dir / "plots" / "l1_per_dim.png").string(), dims,
+              {"chunk L1 per action dimension (mean of 10 log lines)", "step", "L1", true});
 }
 
 nlohmann::json rng_state(const Rng& r) {

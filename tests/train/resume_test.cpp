@@ -76,6 +76,10 @@ TEST(TrainCli, KilledRunResumesToTheSameNumbers) {
     for (const auto& v : j["loss_l1_dim"]) mean += v.get<double>() / 7.0;
     EXPECT_NEAR(mean, j["loss_l1"].get<double>(), 1e-5 + 1e-5 * j["loss_l1"].get<double>()) << j.dump();
   }
+  for (const char* png : {"loss.png", "l1_per_dim.png"}) {
+    fs::path f = work() / "runs" / "straight" / "plots" / png;
+    ASSERT_TRUE(fs::exists(f) && fs::file_size(f) > 1000) << f;
+  }
   // Second run: SIGKILL once it has passed the step-10 checkpoint, then --resume.
   pid_t pid = fork();
   if (pid == 0) {
