@@ -115,7 +115,7 @@ ActionWorldModelLosses ActionWorldModel::forward(const ActionWorldModelBatch& b,
       Tensor pred = action_head->forward(hidden, head_context(b.ids, rows, plen), drop_rng, state,
                                          head_text(b.ids, rows, plen, hidden));
       Tensor target = index_select(b.actions, 0, idx);  // (n, K, D)
-      L.l1 = l1_loss(pred, target);
+      L.l1 = cfg_.head_mse ? mse_loss(pred, target) : l1_loss(pred, target);
       {
         const int64_t K = cfg_.head.chunk, D = cfg_.head.action_dim;
         Tensor p = pred.contiguous(), t = target.contiguous();

@@ -17,6 +17,7 @@ struct ActionWorldModelConfig {
   ActionHeadConfig head;   // head.d_model is taken from decoder.d_model
   bool use_head = true;    // false: discrete actions only
   float alpha = 10.0f;     // weight of the L1 term
+  bool head_mse = false;   // the chunk term is the mean squared error instead of L1 (model.head_loss: mse; not in the paper)
   float z_loss = 1e-5f;
   float image_class_weight = 0.04f;  // CE class weight on image-code ids (reference); 1 elsewhere
   int64_t image_id_lo = 0, image_id_hi = 0;  // image-code ids [lo, hi); empty range: no class weights
@@ -41,7 +42,7 @@ struct ActionWorldModelBatch {
 };
 
 struct ActionWorldModelLosses {
-  Tensor total, action_ce, image_ce, l1;  // scalars (0 when the count is 0)
+  Tensor total, action_ce, image_ce, l1;  // scalars (0 when the count is 0); l1 is the MSE when head_mse
   int64_t action_tokens = 0, image_tokens = 0, l1_samples = 0;
   // The L1 of the continuous chunk per action dimension (D values; empty without samples): mean over the l1_samples
   // rows and K steps of |pred - target|, for the log (their mean is l1). Not differentiated.

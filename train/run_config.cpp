@@ -95,6 +95,9 @@ void ModelConfig::visit(ConfigVisitor& v) {
   v.field("head_text", head_text,
           "the Action Transformer's queries also get the instruction: the mean of the decoder states over the "
           "prompt's text tokens, projected and added to every query (not in the paper)");
+  v.choice("head_loss", head_loss, kHeadLosses,
+           "the continuous chunk's loss, weighted by alpha: l1 (the paper; the head learns the median command of "
+           "what it cannot tell apart, 0 for a command that is -1 or +1 by episode) or mse (the mean; not in the paper)");
   v.choice("head_context", head_context, kHeadContexts,
            "what the Action Transformer reads: the decoder states of the prefix (text, state, images; the "
            "reference), or those and the first action block's start token, whose state the discrete CE trains to "

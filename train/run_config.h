@@ -85,6 +85,8 @@ struct ModelConfig {
   bool head_text = false;                 // ... and the pooled instruction, added to its queries (not in the paper)
   std::string head_context = "prefix";    // prefix (reference) | act_start: + the first action block's start token
   static inline const std::vector<std::string> kHeadContexts = {"prefix", "act_start"};  // its choices
+  std::string head_loss = "l1";           // l1 (paper: the chunk's median) | mse (its mean; not in the paper)
+  static inline const std::vector<std::string> kHeadLosses = {"l1", "mse"};  // its choices
   std::string image_pos = "none";         // none (Chameleon: RoPE only) | learned_2d (nn/image_position.h; not in the paper)
   static inline const std::vector<std::string> kImagePos = {"none", "learned_2d"};  // its choices
   double dropout = 0.0;

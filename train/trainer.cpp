@@ -59,6 +59,7 @@ nn::ActionWorldModelConfig model_config(const RunConfig& cfg, const tok::Vocab& 
   m.head.text = cfg.model.head_text;
   m.use_head = true;
   m.alpha = (float)cfg.model.alpha;
+  m.head_mse = cfg.model.head_loss == "mse";
   m.z_loss = (float)cfg.model.z_loss;
   m.image_class_weight = (float)cfg.model.image_weight;
   const auto& r = vocab.range(tok::RangeKind::kImageCode);

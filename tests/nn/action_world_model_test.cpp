@@ -95,4 +95,18 @@ TEST(ActionWorldModel, LossesMatchAHandComputation) {
   for (int d = 0; d < 3; ++d)
     EXPECT_NEAR(L.l1_dim[d], (std::fabs(p[d] - y[d]) + std::fabs(p[3 + d] - y[3 + d])) / 2.0, 1e-5) << "dim " << d;
   EXPECT_NEAR(L.total.item(), a + im + 10.0 * l1, 1e-4);
+
+  // model.head_loss: mse: the same weights (same seed) give the chunk term as a mean squared error; the
+  // per-dimension figures stay L1.
+  c.head_mse = true;
+  Rng rng2(9);
+  ActionWorldModel m2(c, rng2);
+  m2.eval();
+  auto L2 = m2.forward(b, rng2);
+  double mse = 0;
+  for (int i = 0; i < 6; ++i) mse += (p[i] - y[i]) * (p[i] - y[i]) / 6.0;
+  EXPECT_GT(std::fabs(mse - l1), 1e-3);
+  EXPECT_NEAR(L2.l1.item(), mse, 1e-5);
+  EXPECT_NEAR(L2.total.item(), a + im + 10.0 * mse, 1e-4);
+  for (int d = 0; d < 3; ++d) EXPECT_NEAR(L2.l1_dim[d], L.l1_dim[d], 1e-6);
 }
