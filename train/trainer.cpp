@@ -115,7 +115,10 @@ void write_loss_plot(const fs::path& run_dir) {
           ser.x.push_back(j["step"].get<double>());
           ser.y.push_back(j[ser.name].get<double>());
         }
-      if (!j.contains("loss_l1_dim") || !j["loss_l1_dim"].is_array() || j["loss_l1_dim"].empty()) continue;
+      // (a line whose batch held no VLA row has zeros there: left out of the means)
+      if (!j.contains("loss_l1_dim") || !j["loss_l1_dim"].is_array() || j["loss_l1_dim"].empty() ||
+          !(j.value("loss_l1", 0.0) > 0))
+        continue;
       const auto& v = j["loss_l1_dim"];
       if (dims.empty()) {
         static const char* kNames[7] = {"x", "y", "z", "rot x", "rot y", "rot z", "gripper"};
@@ -303,14 +306,13 @@ TrainResult run_training(const RunConfig& cfg, const TrainOptions& opt) {
     }
     dist.allreduce_sum(grads);
     // Loss figures for the log: global means.
+    // ... and the chunk's L1 per action dimension (global mean over the VLA rows: which dimension is not learnt).
     std::vector<double> parts{L.action_ce.item() * wa, L.image_ce.item() * wi, L.l1.item() * L.l1_samples};
+    for (int64_t d = 0; d < b.action_dim; ++d) parts.push_back(d < (int64_t)L.l1_dim.size() ? L.l1_dim[d] * L.l1_samples : 0.0);
     dist.allreduce_sum(parts);
     double la = counts[0] > 0 ? parts[0] / counts[0] : 0, li = counts[1] > 0 ? parts[1] / counts[1] : 0,
            ll = counts[2] > 0 ? parts[2] / counts[2] : 0;
-    // The chunk's L1 per action dimension (global mean over the VLA rows), to see which dimension is not learnt.
-    std::vector<double> l1_dim(b.action_dim, 0.0);
-    for (size_t d = 0; d < L.l1_dim.size() && d < l1_dim.size(); ++d) l1_dim[d] = L.l1_dim[d] * L.l1_samples;
-    dist.allreduce_sum(l1_dim);
+    std::vector<double> l1_dim(parts.begin() + 3, parts.end());
     for (auto& v : l1_dim) v = counts[2] > 0 ? v / counts[2] : 0.0;
     double total = cfg.train.action_weight * la + cfg.train.image_weight * li + cfg.model.alpha * ll;
     float gnorm = clip_grad_norm(params, (float)cfg.train.clip);
