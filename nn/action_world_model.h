@@ -45,7 +45,7 @@ struct ActionWorldModelLosses {
   Tensor total, action_ce, image_ce, l1;  // scalars (0 when the count is 0); l1 is the MSE when head_mse
   int64_t action_tokens = 0, image_tokens = 0, l1_samples = 0;
   // The L1 of the continuous chunk per action dimension (D values; empty without samples): mean over the l1_samples
-  // rows and K steps of |pred - target|, for the log (their mean is l1). Not differentiated.
+  // rows and K steps of |pred - target|, for the log (their mean is l1 unless head_mse). Not differentiated.
   std::vector<double> l1_dim;
 };
 
