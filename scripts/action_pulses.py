@@ -11,11 +11,10 @@ Needs python3-h5py and python3-numpy (Debian); a test/analysis tool only.
 """
 import argparse
 import json
-import os
-import sys
 
-import h5py
 import numpy as np
+
+from libero_demos import demo_groups
 
 
 def runs_over(a, thr):
@@ -37,13 +36,7 @@ def main():
     ap.add_argument("--bins", help="a run's tokenizer/action_bins.json: also the constant-median L1 per dim")
     ap.add_argument("--dims", default="0,1,2")
     a = ap.parse_args()
-    files = sorted(f for f in os.listdir(a.data_dir) if f.endswith(".hdf5"))
-    if not files:
-        sys.exit(f"{a.data_dir}: no .hdf5 files")
-    eps = []
-    for fn in files:
-        with h5py.File(os.path.join(a.data_dir, fn)) as f:
-            eps += [np.asarray(f["data"][k]["actions"]) for k in f["data"]]
+    eps = [np.asarray(g["actions"]) for _, g in demo_groups(a.data_dir)]
     acts = np.concatenate(eps)
     print(f"{len(eps)} demos, {len(acts)} steps")
     print("| dim | share of steps with |command| > 0.5 | pulses an episode | mean pulse length |")

@@ -22,12 +22,12 @@ Needs python3-h5py and python3-numpy (Debian); a test/analysis tool only.
 """
 import argparse
 import json
-import os
 import struct
 import sys
 
-import h5py
 import numpy as np
+
+from libero_demos import demo_groups
 
 
 def area_resize(img, size):
@@ -96,21 +96,15 @@ def main():
     ap.add_argument("--codebook", default="", help="the tokenizer's vq.safetensors: ridge on the code vectors too")
     a = ap.parse_args()
     a.crop = [float(v) for v in a.crop.split(",")] if a.crop else None
-    files = sorted(f for f in os.listdir(a.data_dir) if f.endswith(".hdf5"))
-    if not files:
-        sys.exit(f"{a.data_dir}: no .hdf5 files")
     frames, grasps = [], []
-    for fn in files:
-        with h5py.File(os.path.join(a.data_dir, fn)) as f:
-            for key in sorted(f["data"], key=lambda s: int(s.split("_")[-1])):
-                g = f["data"][key]
-                act = np.asarray(g["actions"])
-                close = np.nonzero(act[:, 6] > 0)[0]
-                if len(close) == 0:
-                    continue
-                grasps.append(np.asarray(g["obs/ee_pos"])[close[0]])
-                img = upright_crop(np.asarray(g["obs/agentview_rgb"][0], dtype=np.float64), a.crop)
-                frames.append(area_resize(img, a.size))
+    for _, g in demo_groups(a.data_dir, numeric=True):
+        act = np.asarray(g["actions"])
+        close = np.nonzero(act[:, 6] > 0)[0]
+        if len(close) == 0:
+            continue
+        grasps.append(np.asarray(g["obs/ee_pos"])[close[0]])
+        img = upright_crop(np.asarray(g["obs/agentview_rgb"][0], dtype=np.float64), a.crop)
+        frames.append(area_resize(img, a.size))
     grasps = np.array(grasps)
     n = len(grasps)
     x = np.array([f.ravel() / 255.0 for f in frames])

@@ -12,11 +12,10 @@ Usage: scripts/knn_baseline.py DATA_DIR [--chunk 10] [--test 20] [--seed 0] [--a
 Needs python3-h5py and python3-numpy (Debian); a test/analysis tool only.
 """
 import argparse
-import os
-import sys
 
-import h5py
 import numpy as np
+
+from libero_demos import demo_groups
 
 
 def main():
@@ -27,16 +26,11 @@ def main():
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--any-task", action="store_true", help="neighbours from every task's demos")
     a = ap.parse_args()
-    files = sorted(f for f in os.listdir(a.data_dir) if f.endswith(".hdf5"))
-    if not files:
-        sys.exit(f"{a.data_dir}: no .hdf5 files")
     eps = []
-    for fn in files:
-        with h5py.File(os.path.join(a.data_dir, fn)) as f:
-            for k in f["data"]:
-                g = f["data"][k]
-                x = np.concatenate([np.asarray(g["obs/ee_pos"]), np.asarray(g["obs/gripper_states"])], 1)
-                eps.append((fn, x, np.asarray(g["actions"])))
+    for fn, g in demo_groups(a.data_dir):
+        x = np.concatenate([np.asarray(g["obs/ee_pos"]), np.asarray(g["obs/gripper_states"])], 1)
+        eps.append((fn, x, np.asarray(g["actions"])))
+    files = sorted({e[0] for e in eps})
     acts = np.concatenate([e[2] for e in eps])
     lo, hi = acts.min(0), acts.max(0)
 
