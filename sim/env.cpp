@@ -95,7 +95,8 @@ void Env::layout(int init_index) {
   // Slot permutation (Fisher-Yates with rynn::Rng).
   std::vector<int> perm(def_.slots.size());
   for (size_t i = 0; i < perm.size(); ++i) perm[i] = static_cast<int>(i);
-  for (int i = static_cast<int>(perm.size()) - 1; i > 0; --i) std::swap(perm[i], perm[rng.randint(i + 1)]);
+  if (def_.shuffle_slots)
+    for (int i = static_cast<int>(perm.size()) - 1; i > 0; --i) std::swap(perm[i], perm[rng.randint(i + 1)]);
   struct Placed { std::string name; double x, y, z, r; bool on_table; };
   std::vector<Placed> placed;
   for (const auto& o : def_.objects) {

@@ -113,8 +113,11 @@ std::vector<Item> groceries() {
   };
 }
 
-// Object-suite scene: basket plus five groceries (the listed ones first) on six slots.
-void object_scene(TaskDef& t, const std::vector<int>& items) {
+// Object-suite scene: basket plus five groceries (the listed ones first) on six slots. As in LIBERO-Object's BDDL
+// files, each grocery has its own region: item k starts in slot k, uniform in a 5 cm square (+- 0.025 m), the
+// listed (target) item always in slot 0. shuffled: a new slot order in every initial state (+- 0.015 m), so the
+// policy has to find the item in the image.
+void object_scene(TaskDef& t, const std::vector<int>& items, bool shuffled) {
   auto all = groceries();
   t.objects.push_back(at(basket(), {-0.03, -0.18}, 0.02));
   std::vector<int> chosen = items;
@@ -122,8 +125,16 @@ void object_scene(TaskDef& t, const std::vector<int>& items) {
     int c = (items[0] + 3 + 2 * k) % 10;
     if (std::find(chosen.begin(), chosen.end(), c) == chosen.end()) chosen.push_back(c);
   }
-  for (size_t k = 0; k < chosen.size(); ++k) t.objects.push_back(in_slot(all[chosen[k]].def, static_cast<int>(k)));
+  for (size_t k = 0; k < chosen.size(); ++k)
+    t.objects.push_back(in_slot(all[chosen[k]].def, static_cast<int>(k), shuffled ? 0.015 : 0.025));
   t.slots = {{-0.22, 0.0}, {-0.1, 0.06}, {0.03, 0.1}, {-0.22, 0.16}, {-0.08, 0.2}, {0.06, -0.02}};
+  t.shuffle_slots = shuffled;
+}
+
+// The shuffled variant of a suite keeps the seeds of `base` (the same initial states as before the fixed regions)
+// under its own registry name.
+void rename_suite(std::vector<TaskDef>& s, const std::string& name) {
+  for (TaskDef& t : s) t.suite = name;
 }
 
 // Goal-suite scene: cabinet with a drawer, a push button, and plate, bowl, red block, cream cheese on slots.
@@ -208,16 +219,17 @@ std::vector<TaskDef> spatial_suite() {
   return s;
 }
 
-std::vector<TaskDef> object_suite() {
+std::vector<TaskDef> object_suite(bool shuffled) {
   std::vector<TaskDef> s;
   auto items = groceries();
   for (int i = 0; i < 10; ++i) {
     TaskDef t = task("object", i, "pick_up_" + items[i].def.name,
                      "pick up the " + items[i].label + " and place it in the basket", 280);
-    object_scene(t, {i});
+    object_scene(t, {i}, shuffled);
     t.goals = {into(items[i].def.name, "basket")};
     s.push_back(t);
   }
+  if (shuffled) rename_suite(s, "object_shuffled");
   return s;
 }
 
@@ -254,7 +266,7 @@ std::vector<TaskDef> goal_suite() {
   return s;
 }
 
-std::vector<TaskDef> long_suite() {
+std::vector<TaskDef> long_suite(bool shuffled) {
   std::vector<TaskDef> s;
   auto add_goal = [&](const std::string& name, const std::string& instr, std::vector<Goal> goals) {
     TaskDef t = task("long", static_cast<int>(s.size()), name, instr, 520);
@@ -264,7 +276,7 @@ std::vector<TaskDef> long_suite() {
   };
   auto add_object = [&](const std::string& name, const std::string& instr, int a, int b) {
     TaskDef t = task("long", static_cast<int>(s.size()), name, instr, 520);
-    object_scene(t, {a, b});
+    object_scene(t, {a, b}, shuffled);
     auto items = groceries();
     t.goals = {into(items[a].def.name, "basket", {0, -0.035}), into(items[b].def.name, "basket", {0, 0.035})};
     s.push_back(t);
@@ -286,6 +298,7 @@ std::vector<TaskDef> long_suite() {
   add_object("ketchup_and_milk_in_basket", "put both the ketchup and the milk in the basket", 4, 7);
   add_goal("block_on_cabinet_and_press_button", "put the red block on top of the cabinet and press the button",
            {place("red_block", "cabinet"), press("button")});
+  if (shuffled) rename_suite(s, "long_shuffled");
   return s;
 }
 
@@ -313,9 +326,11 @@ std::vector<TaskDef> spatial_pair_suite() {
                     place("bowl_b", "plate"));
 }
 
-std::vector<TaskDef> object_pair_suite() {  // soup, bbq sauce, tomato sauce, milk, juice
-  return probe_pair("object_pair", object_suite()[0], "pick_up_tomato_sauce",
-                    "pick up the tomato sauce and place it in the basket", into("tomato_sauce", "basket"));
+std::vector<TaskDef> object_pair_suite(bool shuffled) {  // soup, bbq sauce, tomato sauce, milk, juice
+  auto s = probe_pair("object_pair", object_suite(shuffled)[0], "pick_up_tomato_sauce",
+                      "pick up the tomato sauce and place it in the basket", into("tomato_sauce", "basket"));
+  if (shuffled) rename_suite(s, "object_pair_shuffled");
+  return s;
 }
 
 }  // namespace rynn::sim

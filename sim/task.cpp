@@ -46,7 +46,8 @@ const ObjectDef& find_object(const TaskDef& t, const std::string& name) {
 }
 
 std::vector<std::string> registered_suites() {
-  return {"spatial", "object", "goal", "long", "so100_block", "so100_strawberry", "spatial_pair", "object_pair"};
+  return {"spatial",     "object",          "goal",           "long",           "so100_block", "so100_strawberry",
+          "spatial_pair", "object_pair", "object_shuffled", "long_shuffled", "object_pair_shuffled"};
 }
 
 const std::vector<TaskDef>& suite_tasks(const std::string& suite) {
@@ -60,6 +61,9 @@ const std::vector<TaskDef>& suite_tasks(const std::string& suite) {
     m["so100_strawberry"] = so100_suite("so100_strawberry");
     m["spatial_pair"] = spatial_pair_suite();
     m["object_pair"] = object_pair_suite();
+    m["object_shuffled"] = object_suite(true);
+    m["long_shuffled"] = long_suite(true);
+    m["object_pair_shuffled"] = object_pair_suite(true);
     return m;
   }();
   auto it = all.find(suite);

@@ -62,6 +62,9 @@ struct TaskDef {
   Robot robot = Robot::kPanda;
   std::vector<ObjectDef> objects;
   std::vector<std::array<double, 2>> slots;  // candidate (x, y) positions for objects with slot >= 0
+  // true: a new random order of the slots in every initial state; false: object k always starts in slot k (plus
+  // its jitter), as LIBERO's BDDL files give each object its own fixed region.
+  bool shuffle_slots = true;
   std::vector<Goal> goals;                   // all must hold (in order, for the expert)
   std::vector<std::string> distractors;      // moving one of these (> 2 cm) fails the trial
   unsigned long long seed = 0;               // initial states 0..49 come from this seed
@@ -75,11 +78,13 @@ const std::vector<TaskDef>& suite_tasks(const std::string& suite);  // throws ry
 
 // Suite definitions (suites_*.cpp).
 std::vector<TaskDef> spatial_suite();
-std::vector<TaskDef> object_suite();
+// Object and Long put the groceries in fixed per-task regions (LIBERO); shuffled = true draws a new slot order in
+// every initial state (the suites object_shuffled, long_shuffled, object_pair_shuffled: a visual-search variant).
+std::vector<TaskDef> object_suite(bool shuffled = false);
 std::vector<TaskDef> goal_suite();
-std::vector<TaskDef> long_suite();
+std::vector<TaskDef> long_suite(bool shuffled = false);
 std::vector<TaskDef> spatial_pair_suite();  // instruction probes: 2 tasks on one layout (suites_libero.cpp)
-std::vector<TaskDef> object_pair_suite();
+std::vector<TaskDef> object_pair_suite(bool shuffled = false);
 std::vector<TaskDef> so100_suite(const std::string& name);  // "so100_block", "so100_strawberry"
 
 }  // namespace rynn::sim

@@ -11,7 +11,7 @@ base: vq.yaml
 name: small_long_continuous
 out_dir: runs
 data:
-  path: runs/_data/small_long
+  path: runs/_data/small_long_regions
   generate_suite: long
   tasks: []          # all 10 tasks
   demos: 20          # scripted-expert demos per task

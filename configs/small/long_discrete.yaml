@@ -12,7 +12,7 @@ base: vq.yaml
 name: small_long_discrete
 out_dir: runs
 data:
-  path: runs/_data/small_long
+  path: runs/_data/small_long_regions
   generate_suite: long
   tasks: []          # all 10 tasks
   demos: 20          # scripted-expert demos per task

@@ -11,7 +11,7 @@ base: vq.yaml
 name: small_object_continuous
 out_dir: runs
 data:
-  path: runs/_data/small_object
+  path: runs/_data/small_object_regions
   generate_suite: object
   tasks: []          # all 10 tasks
   demos: 20          # scripted-expert demos per task

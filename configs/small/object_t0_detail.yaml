@@ -8,7 +8,7 @@ base: spatial_continuous.yaml
 name: object_t0_detail
 data:
   path: runs/_data/small_object_t0_d120
-  generate_suite: object
+  generate_suite: object_shuffled
   tasks: [0]
   demos: 120
 vq:

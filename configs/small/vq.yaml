@@ -9,7 +9,7 @@ name: small_vq
 out_dir: runs
 data:
   path: runs/_data/small_vq_long
-  generate_suite: long
+  generate_suite: long_shuffled
   tasks: []          # all 10 tasks
   demos: 3           # 30 episodes, about 12k training frames (front + wrist)
   render_res: 128

@@ -19,21 +19,21 @@ overrides:
   eval.trials: 20
 runs:
   - name: object
-    overrides: {data.generate_suite: object, data.path: runs/_data/small_object_t0}
+    overrides: {data.generate_suite: object_shuffled, data.path: runs/_data/small_object_t0}
   - name: goal
     overrides: {data.generate_suite: goal, data.path: runs/_data/small_goal_t0}
   - name: spatial
     overrides: {data.generate_suite: spatial, data.path: runs/_data/small_spatial_t0}
   - name: long
-    overrides: {data.generate_suite: long, data.path: runs/_data/small_long_t0}
+    overrides: {data.generate_suite: long_shuffled, data.path: runs/_data/small_long_t0}
   # Object fails on new layouts with 20 demos (5%; 2000 more steps: 0%): six times the layouts, same steps.
   - name: object_d120
-    overrides: {data.generate_suite: object, data.path: runs/_data/small_object_t0_d120, data.demos: 120}
+    overrides: {data.generate_suite: object_shuffled, data.path: runs/_data/small_object_t0_d120, data.demos: 120}
   # The discrete head (the paper's baseline: alpha 0, K action blocks decoded at once under the action mask),
   # the same data and steps as the continuous rows above (Spatial: chunk_t0-discrete_k5 of chunk_t0.yaml).
   - name: goal_discrete
     overrides: {data.generate_suite: goal, data.path: runs/_data/small_goal_t0, model.head: discrete, model.alpha: 0.0}
   - name: object_discrete
-    overrides: {data.generate_suite: object, data.path: runs/_data/small_object_t0, model.head: discrete, model.alpha: 0.0}
+    overrides: {data.generate_suite: object_shuffled, data.path: runs/_data/small_object_t0, model.head: discrete, model.alpha: 0.0}
   - name: long_discrete
-    overrides: {data.generate_suite: long, data.path: runs/_data/small_long_t0, model.head: discrete, model.alpha: 0.0}
+    overrides: {data.generate_suite: long_shuffled, data.path: runs/_data/small_long_t0, model.head: discrete, model.alpha: 0.0}

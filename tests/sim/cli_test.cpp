@@ -55,8 +55,10 @@ TEST(SimCli, ListJson) {
   Result r = run("sim list --json");
   ASSERT_EQ(r.code, 0) << r.err;
   auto j = nlohmann::json::parse(r.out);
-  ASSERT_EQ(j["suites"].size(), 8u);  // the four LIBERO-style, two SO100, two instruction-probe pairs
+  // the four LIBERO-style, two SO100, two instruction-probe pairs, three with the groceries' slots shuffled
+  ASSERT_EQ(j["suites"].size(), 11u);
   EXPECT_EQ(j["suites"][7]["name"], "object_pair");
+  EXPECT_EQ(j["suites"][10]["name"], "object_pair_shuffled");
   EXPECT_EQ(j["suites"][0]["name"], "spatial");
   ASSERT_EQ(j["suites"][2]["tasks"].size(), 10u);
   EXPECT_EQ(j["suites"][2]["tasks"][1]["instruction"], "press the button");

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <set>
 
 #include "core/check.h"
 #include "sim/env.h"
@@ -194,4 +195,46 @@ TEST(SimEnv, SimStateRoundTrip) {
   env->set_sim_state(s);
   EXPECT_EQ(env->sim_state(), s);
   EXPECT_EQ(env->observe().state, st);
+}
+
+TEST(SimEnv, GroceriesKeepTheirRegionsUnlessShuffled) {
+  // object / long: as LIBERO-Object's BDDL regions, item k starts within 2.5 cm (+ settling) of slot k in every
+  // initial state; object_shuffled: the same tasks and seeds with a new slot order per initial state.
+  const auto& def = suite_tasks("object")[0];
+  ASSERT_EQ(def.suite, "object");
+  EXPECT_EQ(def.seed, suite_tasks("object_shuffled")[0].seed);
+  EXPECT_EQ(suite_tasks("object_shuffled")[0].suite, "object_shuffled");
+  EXPECT_EQ(suite_tasks("long_shuffled")[2].suite, "long_shuffled");
+  EXPECT_EQ(def.instruction, suite_tasks("object_shuffled")[0].instruction);
+  auto fixed = Env::make("object", 0, 0), shuffled = Env::make("object_shuffled", 0, 0);
+  auto slot_of = [&](const Env& e, const std::string& body) {
+    auto p = e.body_pos(body);
+    int best = -1;
+    double bd = 1e9;
+    for (size_t k = 0; k < def.slots.size(); ++k) {
+      double d = std::hypot(p[0] - def.slots[k][0], p[1] - def.slots[k][1]);
+      if (d < bd) bd = d, best = static_cast<int>(k);
+    }
+    return std::make_pair(best, bd);
+  };
+  std::set<int> shuffled_slots;
+  double min_x = 1e9, max_x = -1e9;
+  for (int init = 0; init < 12; ++init) {
+    fixed->reset(init);
+    auto [slot, dist] = slot_of(*fixed, "alphabet_soup");
+    EXPECT_EQ(slot, 0) << "init " << init;
+    EXPECT_LT(dist, 0.025 * std::sqrt(2.0) + 0.005) << "init " << init;
+    min_x = std::min(min_x, fixed->body_pos("alphabet_soup")[0]);
+    max_x = std::max(max_x, fixed->body_pos("alphabet_soup")[0]);
+    shuffled->reset(init);
+    shuffled_slots.insert(slot_of(*shuffled, "alphabet_soup").first);
+  }
+  EXPECT_GT(max_x - min_x, 0.015);  // jittered, not pinned
+  EXPECT_GE(shuffled_slots.size(), 4u);
+  auto lng = Env::make("long", 0, 0);  // soup and tomato sauce: slots 0 and 1
+  for (int init : {0, 7}) {
+    lng->reset(init);
+    EXPECT_EQ(slot_of(*lng, "alphabet_soup").first, 0);
+    EXPECT_EQ(slot_of(*lng, "tomato_sauce").first, 1);
+  }
 }

@@ -41,19 +41,19 @@ TEST(SimExpert, SolvesOneTaskOfEachKind) {
 }
 
 TEST(SimExpert, GraspsTippedOverCarton) {
-  // long/8 (ketchup and milk in the basket): in these initial states the milk carton starts tipped over (3),
+  // long_shuffled/8 (ketchup and milk in the basket): in these initial states the milk carton starts tipped over (3),
   // leaning (20) or leaning on the open fingers, falling when the arm rises (30). Grasping it by its
   // upright yaw and height lands the fingers on it; the expert must grasp it as it lies and turn it to fit
   // the basket.
   for (int init : {3, 20, 30}) {
-    auto env = Env::make("long", 8, 0);
+    auto env = Env::make("long_shuffled", 8, 0);
     env->reset(init);
     const int milk = mj_name2id(env->model(), mjOBJ_BODY, "milk");
     ASSERT_GE(milk, 0);
     const double up_z = env->data()->xmat[9 * milk + 8];  // world z of the carton's long axis
     EXPECT_LT(up_z, 0.9) << "init " << init << ": the milk is expected to start tipped";
     int steps = 0;
-    EXPECT_TRUE(solves("long", 8, init, &steps)) << "long/8 init " << init;
+    EXPECT_TRUE(solves("long_shuffled", 8, init, &steps)) << "long_shuffled/8 init " << init;
     EXPECT_LE(steps, env->info().max_steps);
   }
 }
@@ -156,7 +156,8 @@ TEST(SimInitStates, DISABLED_WriteFixture) {
   f << "# suite task init n state[0..n) -- Env::init_state(), time, qpos, qvel (see tests/sim/expert_test.cpp)\n";
   f.precision(10);
   const std::tuple<const char*, int, int> picks[] = {
-      {"spatial", 0, 0}, {"spatial", 3, 17}, {"object", 4, 49}, {"goal", 0, 7}, {"long", 8, 30}, {"so100_block", 2, 5}};
+      {"spatial", 0, 0}, {"spatial", 3, 17}, {"object", 4, 49}, {"goal", 0, 7}, {"long", 8, 30}, {"so100_block", 2, 5},
+      {"object_shuffled", 4, 49}, {"long_shuffled", 8, 30}};
   for (auto [suite, task, init] : picks) {
     auto env = Env::make(suite, task, 0);
     auto s = env->init_state(init);
