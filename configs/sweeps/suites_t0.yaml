@@ -37,3 +37,9 @@ runs:
     overrides: {data.generate_suite: object_shuffled, data.path: runs/_data/small_object_t0, model.head: discrete, model.alpha: 0.0}
   - name: long_discrete
     overrides: {data.generate_suite: long_shuffled, data.path: runs/_data/small_long_t0, model.head: discrete, model.alpha: 0.0}
+  # 2026-12-22: Object and Long on LIBERO's fixed per-item regions (the suites object and long since 385e4b9;
+  # every row above ran on what is now object_shuffled / long_shuffled). 40 demos a task (more passes than 120), 2500 steps as every row.
+  - name: object_regions
+    overrides: {data.generate_suite: object, data.path: runs/_data/small_object_regions_t0_d40, data.demos: 40}
+  - name: long_regions
+    overrides: {data.generate_suite: long, data.path: runs/_data/small_long_regions_t0_d40, data.demos: 40}
