@@ -131,8 +131,8 @@ void object_scene(TaskDef& t, const std::vector<int>& items, bool shuffled) {
   t.shuffle_slots = shuffled;
 }
 
-// The shuffled variant of a suite keeps the seeds of `base` (the same initial states as before the fixed regions)
-// under its own registry name.
+// A shuffled suite keeps the plain suite's seeds (task() hashes the plain name), so its initial states and demos
+// are those the plain name gave before the fixed regions; only the registry name changes.
 void rename_suite(std::vector<TaskDef>& s, const std::string& name) {
   for (TaskDef& t : s) t.suite = name;
 }

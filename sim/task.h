@@ -26,8 +26,8 @@ struct ObjectDef {
   std::array<float, 4> rgba{0.8f, 0.8f, 0.8f, 1.0f};
   double mass = 0.1;     // kg (free objects)
   bool movable = true;   // free joint; otherwise fixed in the world (fixtures, landmarks)
-  // Start: nominal table position (x, y) plus uniform jitter, or slot < 0 -> one of TaskDef::slots,
-  // assigned by a random permutation per initial state. `on` names an object to start on top of.
+  // Start: nominal table position (x, y) plus uniform jitter, or slot >= 0 -> one of TaskDef::slots (a random
+  // permutation per initial state if TaskDef::shuffle_slots, else slot k itself). `on`: an object to start on top of.
   std::array<double, 2> xy{0.0, 0.0};
   int slot = -1;         // -1: use xy; k >= 0: take the k-th slot of the permutation
   double jitter = 0.02;  // +- m

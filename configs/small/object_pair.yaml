@@ -4,6 +4,7 @@
 #   rynn train configs/small/object_pair.yaml
 #   rynn eval runs/object_pair --trials 20
 #   rynn eval runs/object_pair --trials 20 --blind --policy-only --out runs/object_pair/blind   # instruction blanked
+# 2026-12-22: 0 / 40 with the instruction (reached 0 + 8), so the blind run was not made (docs/RESULTS.md).
 base: object_t0.yaml
 name: object_pair
 data:

@@ -6,6 +6,7 @@
 #   rynn tokenizer train configs/small/vq_crop.yaml   # once (the shuffled scenes' frames; the same items and camera)
 #   rynn train configs/small/object_t0.yaml
 #   rynn eval runs/object_t0 --trials 20
+# 2026-12-22: 0 / 20, reached 0 (47 min of training beside two others; docs/RESULTS.md, "Object and Long on LIBERO's layout").
 base: object_t0_crop.yaml
 name: object_t0
 data:
