@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <utility>
 
 #include "core/check.h"
 
@@ -45,34 +45,39 @@ const ObjectDef& find_object(const TaskDef& t, const std::string& name) {
   return t.objects.front();
 }
 
+namespace {
+// The registry, in listing order: each suite's name and tasks (definitions only, built once).
+using Registry = std::vector<std::pair<std::string, std::vector<TaskDef>>>;
+const Registry& registry() {
+  static const Registry all = {
+      {"spatial", spatial_suite()},
+      {"object", object_suite()},
+      {"goal", goal_suite()},
+      {"long", long_suite()},
+      {"so100_block", so100_suite("so100_block")},
+      {"so100_strawberry", so100_suite("so100_strawberry")},
+      {"spatial_pair", spatial_pair_suite()},
+      {"object_pair", object_pair_suite()},
+      {"object_shuffled", object_suite(true)},
+      {"long_shuffled", long_suite(true)},
+      {"object_pair_shuffled", object_pair_suite(true)},
+  };
+  return all;
+}
+}  // namespace
+
 std::vector<std::string> registered_suites() {
-  return {"spatial",     "object",          "goal",           "long",           "so100_block", "so100_strawberry",
-          "spatial_pair", "object_pair", "object_shuffled", "long_shuffled", "object_pair_shuffled"};
+  std::vector<std::string> names;
+  for (const auto& [name, tasks] : registry()) names.push_back(name);
+  return names;
 }
 
 const std::vector<TaskDef>& suite_tasks(const std::string& suite) {
-  static const std::map<std::string, std::vector<TaskDef>> all = [] {
-    std::map<std::string, std::vector<TaskDef>> m;
-    m["spatial"] = spatial_suite();
-    m["object"] = object_suite();
-    m["goal"] = goal_suite();
-    m["long"] = long_suite();
-    m["so100_block"] = so100_suite("so100_block");
-    m["so100_strawberry"] = so100_suite("so100_strawberry");
-    m["spatial_pair"] = spatial_pair_suite();
-    m["object_pair"] = object_pair_suite();
-    m["object_shuffled"] = object_suite(true);
-    m["long_shuffled"] = long_suite(true);
-    m["object_pair_shuffled"] = object_pair_suite(true);
-    return m;
-  }();
-  auto it = all.find(suite);
-  if (it == all.end()) {
-    std::string names;
-    for (const auto& s : registered_suites()) names += (names.empty() ? "" : ", ") + s;
-    throw_error("unknown sim suite '", suite, "' (valid: ", names, ")");
-  }
-  return it->second;
+  for (const auto& [name, tasks] : registry())
+    if (name == suite) return tasks;
+  std::string names;
+  for (const auto& s : registered_suites()) names += (names.empty() ? "" : ", ") + s;
+  throw_error("unknown sim suite '", suite, "' (valid: ", names, ")");
 }
 
 }  // namespace rynn::sim
