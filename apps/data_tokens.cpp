@@ -113,6 +113,8 @@ int run(const std::vector<std::string>& argv) {
   if (kind != "vla" && kind != "wm") rynn::throw_error("rynn data tokens: --kind must be vla or wm, got '", kind, "'");
   if (!a.has("--episode")) rynn::throw_error("rynn data tokens: missing --episode E (see --help)");
   const bool all = a.get("--episode", "") == "all";
+  if (all && a.has("--out"))
+    rynn::throw_error("rynn data tokens: --out names the mask PNG of one episode; --episode all writes none (drop --out)");
   const long E0 = all ? 0 : a.get_int("--episode", -1), t = a.get_int("--t", -1);
   if (!a.has("--t")) rynn::throw_error("rynn data tokens: missing --t T (see --help)");
   std::vector<std::string> overrides(a.positional().begin() + 1, a.positional().end());
@@ -247,5 +249,6 @@ RYNN_COMMAND("data tokens", "layout of one VLA/WM training sample: segments, ids
              "loss_per_position, vocab, mask: {kind, allowed, png, scale, margin, side}, episode, t, split, ...}.\n"
              "Writes the attention mask as a PNG (default tokens_<kind>_e<E>_t<T>.png): side = margin + length*scale,\n"
              "coloured segment strips on the top/left margin, white = may attend (row = query, column = key).\n"
-             "--episode all: the sample at time t of every episode, one JSON object per line, no PNG (mask.png \"\").",
+             "--episode all: the sample at time t of every episode, one JSON object per line, no PNG (mask.png \"\"; --out\n"
+             "is refused).",
              run);

@@ -13,8 +13,10 @@ namespace rynn::train {
 namespace {
 std::string fmt(double v) {
   char b[32];
-  if (v != 0 && (std::fabs(v) >= 1e4 || std::fabs(v) < 1e-2))
+  if (v != 0 && (std::fabs(v) >= 1e6 || std::fabs(v) < 1e-2))
     std::snprintf(b, sizeof b, "%.1e", v);
+  else if (std::fabs(v) >= 100)  // steps and other counts: 2500, not %.3g's 2.5e+03
+    std::snprintf(b, sizeof b, "%.0f", v);
   else
     std::snprintf(b, sizeof b, "%.3g", v);
   return b;
@@ -54,7 +56,12 @@ void line_plot(const std::string& path, const std::vector<Series>& series, const
     cv::line(img, {L, yy}, {opt.width - R, yy}, {225, 225, 225}, 1);
     cv::putText(img, fmt(opt.log_y ? std::pow(10, yv) : yv), {4, yy + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1,
                 cv::LINE_AA);
-    cv::putText(img, fmt(xv), {xx - 15, opt.height - B + 18}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1, cv::LINE_AA);
+    // x labels centred under their tick, kept inside the image (the last one sits at the right edge).
+    const std::string xs = fmt(xv);
+    int base = 0;
+    const int w = cv::getTextSize(xs, cv::FONT_HERSHEY_SIMPLEX, 0.4, 1, &base).width;
+    const int left = std::clamp(xx - w / 2, 2, opt.width - w - 2);
+    cv::putText(img, xs, {left, opt.height - B + 18}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1, cv::LINE_AA);
   }
   cv::putText(img, opt.title, {L, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.6, {0, 0, 0}, 1, cv::LINE_AA);
   cv::putText(img, opt.x_label, {opt.width / 2 - 20, opt.height - 12}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0}, 1,

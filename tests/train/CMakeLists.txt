@@ -30,3 +30,7 @@ rynn_add_test(train_gripper_tests SOURCES gripper_test.cpp LIBS rynn_train LABEL
 rynn_add_test(train_policy_pixels_tests SOURCES policy_pixels_test.cpp LIBS rynn_train LABELS unit)
 rynn_add_test(train_embed_init_tests SOURCES embed_init_test.cpp LIBS rynn_train LABELS unit)
 rynn_add_test(train_vq_metrics_tests SOURCES vq_metrics_test.cpp LIBS rynn_train LABELS unit)
+if(TARGET rynn_train)
+  find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+  rynn_add_test(train_plot_tests SOURCES plot_test.cpp LIBS rynn_train opencv_core opencv_imgcodecs LABELS unit)
+endif()

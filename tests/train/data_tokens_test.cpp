@@ -248,4 +248,8 @@ TEST(DataTokens, BadArgumentsFailWithOneLine) {
   r = tokens("--t 0");
   EXPECT_NE(r.rc, 0);
   EXPECT_NE(r.err.find("missing --episode"), std::string::npos) << r.err;
+  r = tokens("--episode all --t 0 --out " + (work() / "all.png").string());
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.err.find("--episode all writes none (drop --out)"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(work() / "all.png"));
 }
