@@ -107,10 +107,15 @@ int run(const std::vector<std::string>& argv) {
   if (ol_stride < 1) throw_error("rynn eval: --open-loop-stride must be >= 1, got ", ol_stride);
   const int64_t ol_until = a.get_int("--open-loop-until", 0);
   if (ol_until < 0) throw_error("rynn eval: --open-loop-until must be >= 0 (0: the whole episode), got ", ol_until);
+  // --threads: episodes in parallel in the closed loop, and the cores the open-loop probe and the world-model
+  // rollouts may use (without it those take every core: a side-by-side evaluation passes --threads 1).
+  const int64_t threads = a.get_int("--threads", 2);
+  if (threads < 1) throw_error("rynn eval: --threads must be >= 1, got ", threads);
+  const int stage_threads = a.has("--threads") ? (int)threads : 0;
   if (!a.has("--wm-only") && n_open_loop > 0) {
     // Open-loop action error on held-out and on training episodes (the same number of each, every task in turn).
     auto per_task = [&](const std::vector<int64_t>& v) { return train::spread_over_instructions(episodes(), v, n_open_loop); };
-    set_num_threads(0);
+    set_num_threads(stage_threads);
     nlohmann::json ol;
     const std::string dump_path = a.get("--open-loop-dump", "");
     std::string dump;  // JSON lines: every compared chunk of the policy and of the median trajectory
@@ -157,7 +162,7 @@ int run(const std::vector<std::string>& argv) {
     ro.trials = (int)trials;
     ro.wait_steps = (int)cfg.eval.wait_steps;
     ro.res = (int)cfg.data.render_res;
-    ro.threads = (int)a.get_int("--threads", 2);
+    ro.threads = (int)threads;
     ro.progress = true;
     ro.videos_per_task = (int)a.get_int("--videos", cfg.eval.videos);
     ro.video_dir = (fs::path(out) / "videos").string();
@@ -224,7 +229,8 @@ int run(const std::vector<std::string>& argv) {
     wo.max_episodes = (int)cfg.eval.wm_episodes;
     wo.videos = (int)std::min<int64_t>(cfg.eval.videos, cfg.eval.wm_episodes);
     wo.video_dir = (fs::path(out) / "videos").string();
-    set_num_threads(0);
+    wo.progress = true;
+    set_num_threads(stage_threads);
     rep.wm = eval::evaluate_world_model(wm, p, &p, wo);
   }
   eval::write_report(out, rep);
@@ -270,7 +276,8 @@ RYNN_COMMAND("eval", "evaluate a trained run: success rate, world-model metrics,
              "truth and with the VQ reconstruction (PSNR, SSIM, lpips_proxy, fvd_proxy: proxies use a fixed filter\n"
              "bank, not published LPIPS/FVD). --blind blanks the instruction (the instruction-blind ablation).\n"
              "--videos N: rollout videos per task (world-model videos follow eval.videos); --threads: episodes in\n"
-             "parallel (default 2). --open-loop N: action error of the predicted chunk against the recorded one on N\n"
+             "parallel (default 2); when given, also the cores of the open-loop probe and the world-model rollouts\n"
+             "(else every core: pass --threads 1 beside other jobs). --open-loop N: action error of the predicted chunk against the recorded one on N\n"
              "held-out and N training episodes, each task in turn (every --open-loop-stride'th step, default " +
                  std::to_string(rynn::train::kOpenLoopStride) + "; normalised L1 per dim,\n"
              "gripper agreement after --gripper's snapping; 0: skip), in report.json under meta.open_loop, with\n"

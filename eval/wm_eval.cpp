@@ -4,8 +4,10 @@
 #include <cctype>
 #include <chrono>
 #include <filesystem>
+#include <memory>
 
 #include "core/check.h"
+#include "core/progress.h"
 #include "eval/fvd_proxy.h"
 #include "eval/image.h"
 #include "eval/lpips_proxy.h"
@@ -89,6 +91,10 @@ WmResult evaluate_world_model(const std::vector<WmEpisode>& episodes, FramePredi
   WmResult r;
   r.horizon = opt.horizon;
   Accumulator truth_acc(opt.horizon), ref_acc(opt.horizon), ceil_acc(opt.horizon);
+  std::unique_ptr<Progress> bar;
+  int64_t total = 0, predicted = 0;
+  for (size_t e = 0; e < n; ++e) total += std::max<int64_t>(0, std::min<int64_t>(opt.horizon, (int64_t)episodes[e].frames.size() - 1));
+  if (opt.progress) bar = std::make_unique<Progress>("world model", total);
   for (size_t e = 0; e < n; ++e) {
     const WmEpisode& ep = episodes[e];
     const std::string what = "wm eval: episode " + (ep.name.empty() ? std::to_string(e) : ep.name);
@@ -119,6 +125,7 @@ WmResult evaluate_world_model(const std::vector<WmEpisode>& episodes, FramePredi
       const auto p0 = std::chrono::steady_clock::now();
       std::vector<RgbFrame> pred = model.predict(cur, ep.actions[t]);
       r.predict_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
+      if (bar) bar->update(++predicted, "episode " + std::to_string(e + 1) + "/" + std::to_string(n));
       check_views(pred, first, what + " step " + std::to_string(t) + ": prediction");
       const auto& truth = ep.frames[t + 1];
       std::vector<RgbFrame> ref;
@@ -163,6 +170,7 @@ WmResult evaluate_world_model(const std::vector<WmEpisode>& episodes, FramePredi
     }
     ++r.episodes;
   }
+  if (bar) bar->finish();
   r.vs_truth = truth_acc.result();
   if (reference) {
     r.vs_reference = ref_acc.result();

@@ -56,6 +56,7 @@ struct WmEvalOptions {
   int videos = 0;       // write the first N episodes as mp4: predicted | truth (| reference), a row per view
   std::string video_dir;
   double video_fps = 5.0;
+  bool progress = false;  // a progress bar with ETA on stderr, a tick per predicted frame
 };
 
 struct WmResult {

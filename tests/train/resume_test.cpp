@@ -242,6 +242,30 @@ TEST(EvalCli, StartsFromTrainingEpisodes) {
   EXPECT_NE(e.find("--starts must be eval, train or val, got 'everywhere'"), std::string::npos) << e;
 }
 
+// The world-model stage draws a progress bar (a tick per predicted frame) like the closed loop, and --threads
+// is checked before any work.
+TEST(EvalCli, WorldModelStageShowsProgressAndThreadsAreChecked) {
+  fs::path run = work() / "runs" / "straight";
+  ASSERT_TRUE(fs::exists(run / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
+  fs::path out = work() / "eval_wm";
+  const std::string err = (work() / "wm_err.txt").string();
+  auto read_err = [&] {
+    std::ifstream in(err);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  int rc = std::system((bin() + " eval " + run.string() + " --wm-only --videos 0 --threads 1 --out " + out.string() +
+                        " 2> " + err).c_str());
+  ASSERT_EQ(WEXITSTATUS(rc), 0) << read_err();
+  const std::string e = read_err();
+  EXPECT_NE(e.find("world model "), std::string::npos) << e;
+  EXPECT_NE(e.find("(100%)"), std::string::npos) << e;
+  auto j = nlohmann::json::parse(std::ifstream(out / "report.json"));
+  EXPECT_TRUE(j.at("psnr").is_number()) << j.dump();
+  rc = std::system((bin() + " eval " + run.string() + " --threads 0 --out " + out.string() + " 2> " + err).c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 1);
+  EXPECT_NE(read_err().find("--threads must be >= 1, got 0"), std::string::npos) << read_err();
+}
+
 TEST(EvalCli, RunDirectoryWithoutCheckpointsIsOneClearError) {
   fs::path empty = work() / "not_a_run";
   fs::create_directories(empty);
