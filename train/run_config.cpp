@@ -127,7 +127,7 @@ void OptimConfig::visit(ConfigVisitor& v) {
   v.field("max_bad_steps", max_bad_steps, "non-finite steps tolerated before stopping", at_least(0));
   v.field("threads", threads, "threads (0: all cores)", at_least(0));
   v.field("seed", seed, "initialisation and data-order seed");
-  v.field("init_from", init_from, "run directory to start from (its latest weights)");
+  v.field("init_from", init_from, "run directory to start from (its latest weights, text BPE and state/action bins)");
 }
 
 void EvalConfig::visit(ConfigVisitor& v) {

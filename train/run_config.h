@@ -114,7 +114,7 @@ struct OptimConfig {
   int64_t max_bad_steps = 5;   // non-finite losses/gradients tolerated before the run stops
   int64_t threads = 0;         // 0: all cores
   int64_t seed = 0;
-  std::string init_from = "";  // another run directory: start from its latest weights
+  std::string init_from = "";  // another run directory: start from its latest weights and its tokenizers
   void visit(ConfigVisitor& v);
 };
 

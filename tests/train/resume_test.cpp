@@ -242,6 +242,38 @@ TEST(EvalCli, StartsFromTrainingEpisodes) {
   EXPECT_NE(e.find("--starts must be eval, train or val, got 'everywhere'"), std::string::npos) << e;
 }
 
+// train.init_from on other data (task 2 alone; the source trained on tasks 0 and 1): the new run takes the source
+// run's text BPE and bins, so its vocabulary is the source's and the weights load (built from task 2's
+// instruction alone, the BPE would differ and the same ids would mean other text).
+TEST(TrainCli, InitFromAnotherRunKeepsItsTokenizers) {
+  fs::path src_run = work() / "runs" / "straight";
+  ASSERT_TRUE(fs::exists(src_run / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
+  const std::string other = " data.path=" + (work() / "data_task2").string() + " data.tasks=[2] vq.dir=" +
+                            (work() / "tokenizer_data_32").string() + " train.steps=2 train.ckpt_every=2";
+  auto slurp = [](const fs::path& p) {
+    std::ifstream f(p);
+    return std::string((std::istreambuf_iterator<char>(f)), {});
+  };
+  const std::string err = (work() / "init_err.txt").string();
+  int rc = std::system((bin() + " train " + src() + "/configs/tiny.yaml" + common() + other + " name=from_straight" +
+                        " train.init_from=" + src_run.string() + " 2> " + err).c_str());
+  ASSERT_EQ(WEXITSTATUS(rc), 0) << slurp(err);
+  const fs::path got = work() / "runs" / "from_straight" / "tokenizer";
+  for (const char* f : {"tokenizer.json", "state_bins.json", "action_bins.json", "vocab.json"})
+    EXPECT_EQ(slurp(got / f), slurp(src_run / "tokenizer" / f)) << f;
+  // A fresh run on the same data builds its own BPE from task 2's instruction: another text vocabulary.
+  ASSERT_EQ(sh(bin() + " train " + src() + "/configs/tiny.yaml" + common() + other + " name=task2_fresh"), 0);
+  EXPECT_NE(slurp(work() / "runs" / "task2_fresh" / "tokenizer" / "tokenizer.json"),
+            slurp(src_run / "tokenizer" / "tokenizer.json"));
+  // Not a run directory: one clear error.
+  rc = std::system((bin() + " train " + src() + "/configs/tiny.yaml" + common() + other + " name=from_nowhere" +
+                    " train.init_from=" + (work() / "nowhere").string() + " 2> " + err).c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 1);
+  EXPECT_NE(slurp(err).find("train.init_from: " + (work() / "nowhere").string() + " has no tokenizer/tokenizer.json"),
+            std::string::npos)
+      << slurp(err);
+}
+
 // The world-model stage draws a progress bar (a tick per predicted frame) like the closed loop, and --threads
 // is checked before any work.
 TEST(EvalCli, WorldModelStageShowsProgressAndThreadsAreChecked) {
