@@ -275,7 +275,7 @@ TEST(TrainCli, InitFromAnotherRunKeepsItsTokenizers) {
 }
 
 // The world-model stage draws a progress bar (a tick per predicted frame) like the closed loop, and --threads
-// is checked before any work.
+// below 1 is refused before any evaluation starts.
 TEST(EvalCli, WorldModelStageShowsProgressAndThreadsAreChecked) {
   fs::path run = work() / "runs" / "straight";
   ASSERT_TRUE(fs::exists(run / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
