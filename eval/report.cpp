@@ -87,6 +87,8 @@ json success_json(const SuccessStats& s) {
           {"reached", s.reached},
           {"lifted", s.lifted},
           {"wrong_first", s.wrong_first},
+          {"goals_met", s.goals_met},
+          {"goals", s.goals},
           {"hz", {{"policy", s.hz_policy}, {"total", s.hz_total}}}};
 }
 
@@ -110,7 +112,10 @@ std::string task_line(const std::string& suite, const TaskResult& t) {
   std::snprintf(b, sizeof b, "%s task %d %s: %d/%d (%.0f%%); reached %d, lifted %d, wrong object first %d", suite.c_str(),
                 t.info.id, t.info.name.c_str(), t.stats.successes, t.stats.trials, 100 * t.stats.success_rate,
                 t.stats.reached, t.stats.lifted, t.stats.wrong_first);
-  return b;
+  std::string line = b;
+  if (t.stats.goals > t.stats.trials)  // several goals a trial: how many were met
+    line += ", goals met " + std::to_string(t.stats.goals_met) + "/" + std::to_string(t.stats.goals);
+  return line;
 }
 
 json wm_metrics_json(const WmMetrics& m) {
@@ -222,8 +227,8 @@ std::string report_markdown(const EvalReport& r) {
            << " | " << t.stats.trials << " | " << num(t.stats.mean_length, "%.1f") << " | " << t.stats.diverged
            << " | " << t.stats.reached << " | " << t.stats.lifted << " | " << t.stats.wrong_first << " |\n";
       md << "\nreached: the grip site came within " << num(100 * sim::kReachedM, "%.0f")
-         << " cm of the first unmet goal's object (or handle, button); lifted: that object rose "
-         << num(100 * sim::kLiftedM, "%.0f") << " cm above its start (an episode whose goals all hold counts as both); wrong "
+         << " cm of the first unmet goal's object (or handle, button), or a goal holds; lifted: that object rose "
+         << num(100 * sim::kLiftedM, "%.0f") << " cm above its start, or a pick goal holds (an episode whose goals all hold counts as both); wrong "
          << "object first: the first object to move " << num(100 * sim::kMovedM, "%.0f")
          << " cm is none the goals name. Counts of trials.\n";
       if (!s.settings.empty()) {

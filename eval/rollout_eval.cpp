@@ -88,6 +88,8 @@ SuccessStats summarize(const std::vector<EpisodeResult>& episodes) {
     s.reached += e.progress.reached();
     s.lifted += e.progress.lifted();
     s.wrong_first += e.progress.wrong_first();
+    s.goals_met += e.progress.goals_met();
+    s.goals += static_cast<int>(e.progress.goals.size());
     steps += e.length;
     pol += e.policy_s;
     tot += e.total_s;

@@ -66,6 +66,7 @@ struct SuccessStats {
   // Progress::reached() / lifted() of the episodes (at least that stage);
   // wrong_first: the first object moved is none the goals name.
   int reached = 0, lifted = 0, wrong_first = 0;
+  int goals_met = 0, goals = 0;  // goals held at the end, of all the episodes' goals (Long: two a trial)
   double success_rate = 0;
   Interval ci95;
   double mean_length = 0;                 // policy steps per episode

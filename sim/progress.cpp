@@ -33,7 +33,11 @@ std::string Progress::stage() const {
   return distractor_moved.empty() ? "done" : "disturbed";
 }
 
+bool Progress::reached() const { return goals_met() > 0 || stage() != "none"; }
+
 bool Progress::lifted() const {
+  for (const auto& g : goals)
+    if (g.met && g.pick) return true;
   const std::string s = stage();
   return s == "lifted" || s == "done" || s == "disturbed";
 }

@@ -33,8 +33,10 @@ struct Progress {
   // The furthest stage of the first goal not met: "none", "reached", "lifted" (pick goals only); when every goal
   // holds, "done", or "disturbed" if a distractor moved on the way (the trial fails: Env::success).
   std::string stage() const;
-  bool reached() const { return stage() != "none"; }  // at least "reached"
-  bool lifted() const;                                // at least "lifted": "lifted", "done" or "disturbed"
+  // Whether any goal got that far: a met goal counts as reached (and, a pick goal, as lifted), so a Long trial
+  // that placed its first item and never reached the second is counted, though its stage is the second's "none".
+  bool reached() const;  // a goal met, or stage() is at least "reached"
+  bool lifted() const;   // a pick goal met, or stage() is "lifted", "done" or "disturbed"
   // first_moved is set and is none of the goals' objects (for a drawer or button goal: any object).
   bool wrong_first() const;
 };

@@ -59,6 +59,25 @@ nlohmann::json read_json(const fs::path& p) {
   return nlohmann::json::parse(f);
 }
 
+// A two-goal task (Long): a trial that placed the first item and never came near the second counts as reached
+// and lifted (its stage is the second goal's "none"), and the task line says how many goals were met.
+TEST(Report, TaskLineCountsGoalsOfTwoGoalTasks) {
+  TaskResult t = fake_task(0, "soup", 1, 4);
+  for (auto& e : t.episodes) e.progress.goals.push_back({"sauce", e.success ? 0.01 : 0.09, e.success ? 0.1 : 0.0, true, e.success});
+  t.episodes[1].progress.goals[0] = {"soup", 0.01, 0.12, true, true};  // placed the soup, then stopped
+  t.episodes[1].progress.first_moved = "soup";
+  t.stats = summarize(t.episodes);
+  EXPECT_EQ(t.episodes[1].progress.stage(), "none");
+  EXPECT_EQ(t.stats.reached, 3);  // 0 done, 1 placed the soup, 2 carried it
+  EXPECT_EQ(t.stats.lifted, 3);
+  EXPECT_EQ(t.stats.goals_met, 3);
+  EXPECT_EQ(t.stats.goals, 8);
+  const std::string line = task_line("long", t);
+  EXPECT_NE(line.find("1/4 (25%); reached 3, lifted 3, wrong object first 1, goals met 3/8"), std::string::npos) << line;
+  // One goal a trial: no goals clause.
+  EXPECT_EQ(task_line("spatial", fake_task(0, "bowl", 7, 10)).find("goals met"), std::string::npos);
+}
+
 TEST(Report, JsonMarkdownAndPlots) {
   const fs::path dir = fs::temp_directory_path() / "rynn_report_test";
   fs::remove_all(dir);
@@ -111,6 +130,8 @@ TEST(Report, JsonMarkdownAndPlots) {
   EXPECT_EQ(t0.at("reached").get<int>(), 8);
   EXPECT_EQ(t0.at("lifted").get<int>(), 8);
   EXPECT_EQ(t0.at("wrong_first").get<int>(), 2);
+  EXPECT_EQ(t0.at("goals_met").get<int>(), 7);
+  EXPECT_EQ(t0.at("goals").get<int>(), 10);
   const auto& e7 = t0.at("episodes").at(7).at("progress");
   EXPECT_EQ(e7.at("stage"), "none");
   EXPECT_EQ(e7.at("first_moved"), "plate");

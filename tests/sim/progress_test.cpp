@@ -104,6 +104,25 @@ TEST(SimProgress, StageAndWrongObjectRules) {
   EXPECT_TRUE(p.wrong_first());
   p.first_moved = "bowl";
   EXPECT_FALSE(p.wrong_first());
+  // Long's two picks, the first placed and the second never approached: the stage is the second's "none", but
+  // the trial did reach and lift (the task's reached / lifted counts).
+  Progress two;
+  two.goals = {{"soup", 0.01, 0.15, true, true}, {"sauce", 0.09, 0.0, true, false}};
+  EXPECT_EQ(two.stage(), "none");
+  EXPECT_TRUE(two.reached());
+  EXPECT_TRUE(two.lifted());
+  two.goals[0].met = false;
+  two.goals[0].lift_m = 0.0;
+  EXPECT_EQ(two.stage(), "reached");
+  EXPECT_TRUE(two.reached());
+  EXPECT_FALSE(two.lifted());
+  two.goals[0].reach_m = 0.2;
+  EXPECT_FALSE(two.reached());
+  // A met goal without a pick (a drawer) is reached, not lifted.
+  Progress drawer;
+  drawer.goals = {{"drawer_handle", 0.01, 0.0, false, true}, {"bowl", 0.2, 0.0, true, false}};
+  EXPECT_TRUE(drawer.reached());
+  EXPECT_FALSE(drawer.lifted());
 }
 
 // SO100 with distractors: the expert finishes without touching them ("done"); with a distractor then pushed
