@@ -91,15 +91,17 @@ WmResult evaluate_world_model(const std::vector<WmEpisode>& episodes, FramePredi
   WmResult r;
   r.horizon = opt.horizon;
   Accumulator truth_acc(opt.horizon), ref_acc(opt.horizon), ceil_acc(opt.horizon);
+  // Predicted steps of an episode: the horizon, or T - 1 for a shorter one.
+  auto steps_of = [&](const WmEpisode& ep) { return std::min<int>(opt.horizon, static_cast<int>(ep.frames.size()) - 1); };
   std::unique_ptr<Progress> bar;
   int64_t total = 0, predicted = 0;
-  for (size_t e = 0; e < n; ++e) total += std::max<int64_t>(0, std::min<int64_t>(opt.horizon, (int64_t)episodes[e].frames.size() - 1));
+  for (size_t e = 0; e < n; ++e) total += std::max(0, steps_of(episodes[e]));
   if (opt.progress) bar = std::make_unique<Progress>("world model", total);
   for (size_t e = 0; e < n; ++e) {
     const WmEpisode& ep = episodes[e];
     const std::string what = "wm eval: episode " + (ep.name.empty() ? std::to_string(e) : ep.name);
     if (ep.frames.size() < 2) throw_error(what, ": needs at least 2 frames, has ", ep.frames.size());
-    const int steps = std::min<int>(opt.horizon, static_cast<int>(ep.frames.size()) - 1);
+    const int steps = steps_of(ep);
     if (static_cast<int>(ep.actions.size()) < steps)
       throw_error(what, ": ", ep.actions.size(), " actions for ", steps, " steps");
     const auto& first = ep.frames[0];

@@ -169,6 +169,15 @@ TrainResult run_training(const RunConfig& cfg, const TrainOptions& opt) {
   if (!opt.resume && latest)
     throw_error(run_dir.string(), ": already holds checkpoints; pass --resume to continue it or choose another name");
   if (opt.resume && !latest) throw_error(run_dir.string(), ": --resume but no checkpoint found");
+  // A run started from another one's weights (train.init_from) takes that run's text BPE and state / action bins
+  // too, so every embedding and output row keeps the token it was trained for: new instructions are encoded
+  // with the old merges (bytes where none fits), states and actions with the old bin edges. Built afresh from
+  // other data they would give the same ids other meanings, or another vocabulary size. Checked before any data
+  // is generated or read.
+  const bool inherit = !opt.resume && !cfg.train.init_from.empty();
+  const fs::path tok_dir = opt.resume ? run_dir / "tokenizer" : fs::path(cfg.train.init_from) / "tokenizer";
+  if (inherit && !fs::exists(tok_dir / "tokenizer.json"))
+    throw_error("train.init_from: ", cfg.train.init_from, " has no tokenizer/tokenizer.json (not a run directory?)");
 
   // Data (rank 0 generates, everyone reads).
   if (dist.is_root()) ensure_dataset(cfg.data, "config");
@@ -186,14 +195,6 @@ TrainResult run_training(const RunConfig& cfg, const TrainOptions& opt) {
 
   // Tokenizers.
   auto image = image_tokenizer_for(cfg, &train_eps);
-  // A run started from another one's weights (train.init_from) takes that run's text BPE and state / action bins
-  // too, so every embedding and output row keeps the token it was trained for: new instructions are encoded
-  // with the old merges (bytes where none fits), states and actions with the old bin edges. Built afresh from
-  // other data they would give the same ids other meanings, or another vocabulary size.
-  const bool inherit = !opt.resume && !cfg.train.init_from.empty();
-  const fs::path tok_dir = opt.resume ? run_dir / "tokenizer" : fs::path(cfg.train.init_from) / "tokenizer";
-  if (inherit && !fs::exists(tok_dir / "tokenizer.json"))
-    throw_error("train.init_from: ", cfg.train.init_from, " has no tokenizer/tokenizer.json (not a run directory?)");
   TokenizerSet tok = opt.resume || inherit ? TokenizerSet::load(cfg, tok_dir.string(), image)
                                            : TokenizerSet::build(cfg, train_eps, image);
   std::vector<data::TokenizedEpisode> tokenized;

@@ -38,6 +38,11 @@ static std::vector<nlohmann::json> metrics(const fs::path& run) {
   return v;
 }
 
+static std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  return std::string((std::istreambuf_iterator<char>(f)), {});
+}
+
 static int sh(const std::string& cmd) { return std::system((cmd + " > /dev/null 2>&1").c_str()); }
 
 TEST(TrainCli, BadConfigFailsBeforeAnyWork) {
@@ -250,10 +255,6 @@ TEST(TrainCli, InitFromAnotherRunKeepsItsTokenizers) {
   ASSERT_TRUE(fs::exists(src_run / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
   const std::string other = " data.path=" + (work() / "data_task2").string() + " data.tasks=[2] vq.dir=" +
                             (work() / "tokenizer_data_32").string() + " train.steps=2 train.ckpt_every=2";
-  auto slurp = [](const fs::path& p) {
-    std::ifstream f(p);
-    return std::string((std::istreambuf_iterator<char>(f)), {});
-  };
   const std::string err = (work() / "init_err.txt").string();
   int rc = std::system((bin() + " train " + src() + "/configs/tiny.yaml" + common() + other + " name=from_straight" +
                         " train.init_from=" + src_run.string() + " 2> " + err).c_str());
@@ -281,10 +282,7 @@ TEST(EvalCli, WorldModelStageShowsProgressAndThreadsAreChecked) {
   ASSERT_TRUE(fs::exists(run / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
   fs::path out = work() / "eval_wm";
   const std::string err = (work() / "wm_err.txt").string();
-  auto read_err = [&] {
-    std::ifstream in(err);
-    return std::string((std::istreambuf_iterator<char>(in)), {});
-  };
+  auto read_err = [&] { return slurp(err); };
   int rc = std::system((bin() + " eval " + run.string() + " --wm-only --videos 0 --threads 1 --out " + out.string() +
                         " 2> " + err).c_str());
   ASSERT_EQ(WEXITSTATUS(rc), 0) << read_err();
