@@ -5,19 +5,7 @@
 #   rynn train configs/small/long_regions_more.yaml
 #   rynn train configs/small/long_regions_more2.yaml
 #   rynn eval runs/long_regions_more2 --trials 20 --videos 1 --threads 1
-base: spatial_continuous.yaml
+base: long_regions_more.yaml
 name: long_regions_more2
-data:
-  path: runs/_data/small_long_regions_t0_d40
-  generate_suite: long
-  tasks: [0]
-  demos: 40
-sequence:
-  chunk: 5
 train:
-  steps: 2500
-  ckpt_every: 500
-  threads: 1
   init_from: runs/long_regions_more
-eval:
-  trials: 20

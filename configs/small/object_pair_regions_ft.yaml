@@ -6,19 +6,7 @@
 #   rynn train configs/small/object_pair_regions_ft.yaml
 #   rynn eval runs/object_pair_regions_ft --trials 20 --videos 1 --threads 1
 #   rynn eval runs/object_pair_regions_ft --trials 20 --threads 1 --blind --policy-only --out runs/object_pair_regions_ft/blind
-base: spatial_continuous.yaml
+base: object_pair_regions.yaml
 name: object_pair_regions_ft
-data:
-  path: runs/_data/small_object_pair_regions_d40
-  generate_suite: object_pair
-  tasks: [0, 1]
-  demos: 40
-sequence:
-  chunk: 5
 train:
-  steps: 2500
-  ckpt_every: 500
-  threads: 1
   init_from: runs/object_regions_more
-eval:
-  trials: 20

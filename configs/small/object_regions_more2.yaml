@@ -5,19 +5,7 @@
 #   rynn train configs/small/object_regions_more.yaml
 #   rynn train configs/small/object_regions_more2.yaml
 #   rynn eval runs/object_regions_more2 --trials 20 --videos 1 --threads 1
-base: spatial_continuous.yaml
+base: object_regions_more.yaml
 name: object_regions_more2
-data:
-  path: runs/_data/small_object_regions_t0_d40
-  generate_suite: object
-  tasks: [0]
-  demos: 40
-sequence:
-  chunk: 5
 train:
-  steps: 2500
-  ckpt_every: 500
-  threads: 1
   init_from: runs/object_regions_more
-eval:
-  trials: 20
