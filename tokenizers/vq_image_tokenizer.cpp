@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -100,6 +101,24 @@ std::shared_ptr<VqImageTokenizer> VqImageTokenizer::load(const std::string& dir)
   auto model = std::make_shared<nn::vq::VqGan>(cfg, rng);
   model->load_state_dict(load_safetensors(wj.string()), true, wj.string());
   return std::make_shared<VqImageTokenizer>(model);
+}
+
+std::string VqImageTokenizer::fingerprint(const std::string& dir) {
+  uint64_t h = 1469598103934665603ULL;  // FNV-1a 64 offset basis
+  for (const char* name : {"vq.json", "vq.safetensors"}) {
+    std::ifstream in(fs::path(dir) / name, std::ios::binary);
+    if (!in) return "";
+    std::vector<char> buf(1 << 16);
+    while (in.read(buf.data(), (std::streamsize)buf.size()) || in.gcount() > 0) {
+      for (std::streamsize i = 0; i < in.gcount(); ++i) {
+        h ^= (uint8_t)buf[(size_t)i];
+        h *= 1099511628211ULL;  // FNV-1a 64 prime
+      }
+    }
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", (unsigned long long)h);
+  return hex;
 }
 
 void VqImageTokenizer::save(const std::string& dir, const nn::vq::VqGan& model) {

@@ -27,6 +27,9 @@ class VqImageTokenizer : public ImageTokenizer {
   // rynn::Error naming the directory when vq.json / vq.safetensors are missing or do not match.
   static std::shared_ptr<VqImageTokenizer> load(const std::string& dir);
   static void save(const std::string& dir, const nn::vq::VqGan& model);
+  // Which tokenizer `dir` holds: FNV-1a 64 of vq.json's and vq.safetensors's bytes, 16 hex digits; "" when
+  // either file is missing. Equal fingerprints give the same codes; a retrained or other tokenizer differs.
+  static std::string fingerprint(const std::string& dir);
 
   int32_t image_height() const override;
   int32_t image_width() const override;

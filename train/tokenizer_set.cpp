@@ -5,6 +5,7 @@
 
 #include "core/check.h"
 #include "core/safetensors.h"
+#include "core/text_file.h"
 #include "tokenizers/vq_image_tokenizer.h"
 
 namespace rynn::train {
@@ -102,6 +103,25 @@ data::TokenizedEpisode TokenizerSet::encode(const data::Episode& e, bool wrist) 
   for (auto& v : fv) t.front.push_back(image->encode(v));
   for (auto& v : wv) t.wrist.push_back(image->encode(v));
   return t;
+}
+
+void save_image_tokenizer_record(const std::string& tok_dir, const std::string& vq_dir) {
+  const nlohmann::json j = {{"vq_dir", vq_dir}, {"fingerprint", tok::VqImageTokenizer::fingerprint(vq_dir)}};
+  write_file_atomic((fs::path(tok_dir) / "image_tokenizer.json").string(), j.dump(2) + "\n");
+}
+
+void check_image_tokenizer_record(const std::string& tok_dir, const std::string& vq_dir, const std::string& what) {
+  const fs::path rec = fs::path(tok_dir) / "image_tokenizer.json";
+  if (!fs::exists(rec)) return;
+  const nlohmann::json j = nlohmann::json::parse(read_text_file(rec.string()), nullptr, false);
+  if (!j.is_object() || !j.contains("fingerprint") || !j["fingerprint"].is_string())
+    throw_error(rec.string(), ": fingerprint: missing or not a string");
+  const std::string had = j["fingerprint"], now = tok::VqImageTokenizer::fingerprint(vq_dir);
+  if (had == now) return;
+  const std::string was = j.value("vq_dir", std::string("?"));
+  throw_error(what, " was trained with the image tokenizer ", was, " (fingerprint ", had, "); vq.dir ", vq_dir,
+              now.empty() ? " holds none" : " holds another (fingerprint " + now + ")",
+              ": its image-code embeddings would read other codes (point vq.dir at ", was, ")");
 }
 
 }  // namespace rynn::train

@@ -2,7 +2,8 @@
 // The four tokenizers of a run and their shared vocabulary, saved in <run>/tokenizer/:
 //   tokenizer.json (byte-level BPE trained on the instructions and prompts), state_bins.json,
 //   action_bins.json (statistics of the training episodes), vocab.json (the id layout, for inspection);
-// the image tokenizer (VQ-GAN) lives in its own directory (vq.dir) and is shared by runs.
+// the image tokenizer (VQ-GAN) lives in its own directory (vq.dir) and is shared by runs; image_tokenizer.json
+// records which one the run's image codes came from (its directory and fingerprint).
 #include <memory>
 #include <optional>
 #include <string>
@@ -42,5 +43,12 @@ struct TokenizerSet {
 };
 
 tok::SequenceConfig sequence_config(const RunConfig& cfg);
+
+// Writes <tok_dir>/image_tokenizer.json: {"vq_dir": vq_dir, "fingerprint": VqImageTokenizer::fingerprint(vq_dir)}.
+void save_image_tokenizer_record(const std::string& tok_dir, const std::string& vq_dir);
+// Throws rynn::Error, starting with `what`, when <tok_dir>/image_tokenizer.json names another image tokenizer than
+// the one in vq_dir (another fingerprint, or vq_dir holds none): the run's image-code embeddings and outputs were
+// trained on that tokenizer's codes. A run without the record (made before 2026-12-23) is not checked.
+void check_image_tokenizer_record(const std::string& tok_dir, const std::string& vq_dir, const std::string& what);
 
 }  // namespace rynn::train

@@ -178,6 +178,10 @@ TrainResult run_training(const RunConfig& cfg, const TrainOptions& opt) {
   const fs::path tok_dir = opt.resume ? run_dir / "tokenizer" : fs::path(cfg.train.init_from) / "tokenizer";
   if (inherit && !fs::exists(tok_dir / "tokenizer.json"))
     throw_error("train.init_from: ", cfg.train.init_from, " has no tokenizer/tokenizer.json (not a run directory?)");
+  // The image tokenizer must be the one the weights were trained on (the source's, or this run's own on resume).
+  if (inherit || opt.resume)
+    check_image_tokenizer_record(tok_dir.string(), vq_dir(cfg),
+                                 inherit ? "train.init_from: " + cfg.train.init_from : run_dir.string());
 
   // Data (rank 0 generates, everyone reads).
   if (dist.is_root()) ensure_dataset(cfg.data, "config");
@@ -263,7 +267,10 @@ TrainResult run_training(const RunConfig& cfg, const TrainOptions& opt) {
     fs::create_directories(run_dir);
     write_file_atomic((run_dir / "config.yaml").string(), config_yaml);
     write_file_atomic((run_dir / "split.json").string(), data::split_to_json(split).dump(2) + "\n");
-    if (!opt.resume) tok.save((run_dir / "tokenizer").string());
+    if (!opt.resume) {
+      tok.save((run_dir / "tokenizer").string());
+      save_image_tokenizer_record((run_dir / "tokenizer").string(), vq_dir(cfg));
+    }
     truncate_metrics(run_dir / "metrics.jsonl", start);
   }
 
@@ -467,6 +474,7 @@ LoadedRun load_run(const std::string& run_dir) {
   if (!ck) throw_error(run_dir, ": no checkpoint (checkpoints/step_*/) to evaluate");
   Checkpoint c = load_checkpoint(*ck, false);
   r.step = c.step;
+  check_image_tokenizer_record((fs::path(run_dir) / "tokenizer").string(), vq_dir(r.cfg), run_dir);
   r.tok = TokenizerSet::load(r.cfg, (fs::path(run_dir) / "tokenizer").string(), image_tokenizer_for(r.cfg, nullptr));
   Rng rng(0);
   r.model = std::make_unique<nn::ActionWorldModel>(model_config(r.cfg, *r.tok.vocab, r.tok.action_bins->dim(), r.tok.state_bins ? r.tok.state_bins->dim() : 0), rng);

@@ -275,6 +275,59 @@ TEST(TrainCli, InitFromAnotherRunKeepsItsTokenizers) {
       << slurp(err);
 }
 
+// A run records the image tokenizer its codes came from (tokenizer/image_tokenizer.json); starting from it, or
+// evaluating it, with another tokenizer in vq.dir is one clear error (its image-code rows would read other codes).
+TEST(TrainCli, InitFromAndEvalRefuseAnotherImageTokenizer) {
+  const fs::path src_run = work() / "runs" / "straight";
+  ASSERT_TRUE(fs::exists(src_run / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
+  const auto rec = nlohmann::json::parse(slurp(src_run / "tokenizer" / "image_tokenizer.json"));
+  const fs::path vq = work() / "tokenizer_data_32";
+  EXPECT_EQ(rec.at("vq_dir").get<std::string>(), vq.string());
+  EXPECT_EQ(rec.at("fingerprint").get<std::string>().size(), 16u);
+  // Another tokenizer: the same files with the last weight byte changed.
+  const fs::path other = work() / "tokenizer_other";
+  fs::remove_all(other);
+  fs::copy(vq, other, fs::copy_options::recursive);
+  {
+    std::fstream f(other / "vq.safetensors", std::ios::in | std::ios::out | std::ios::binary);
+    f.seekg(-1, std::ios::end);
+    char c = 0;
+    f.read(&c, 1);
+    c = (char)(c ^ 1);
+    f.seekp(-1, std::ios::end);
+    f.write(&c, 1);
+  }
+  const std::string err = (work() / "vq_err.txt").string();
+  int rc = std::system((bin() + " train " + src() + "/configs/tiny.yaml" + common() + " name=from_other_vq vq.dir=" +
+                        other.string() + " train.steps=2 train.init_from=" + src_run.string() + " 2> " + err).c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 1);
+  const std::string want = "train.init_from: " + src_run.string() + " was trained with the image tokenizer " +
+                           vq.string() + " (fingerprint " + rec.at("fingerprint").get<std::string>() + "); vq.dir " +
+                           other.string() + " holds another";
+  EXPECT_NE(slurp(err).find(want), std::string::npos) << slurp(err);
+  EXPECT_FALSE(fs::exists(work() / "runs" / "from_other_vq"));
+  // A vq.dir with no tokenizer at all would train a new one: refused the same way.
+  rc = std::system((bin() + " train " + src() + "/configs/tiny.yaml" + common() + " name=from_no_vq vq.dir=" +
+                    (work() / "no_vq").string() + " train.steps=2 train.init_from=" + src_run.string() + " 2> " + err).c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 1);
+  EXPECT_NE(slurp(err).find("holds none"), std::string::npos) << slurp(err);
+  EXPECT_FALSE(fs::exists(work() / "no_vq"));
+  // The run itself, its config's vq.dir pointed at the other tokenizer: rynn eval refuses it.
+  const fs::path moved = work() / "runs" / "straight_other_vq";
+  fs::remove_all(moved);
+  fs::copy(src_run, moved, fs::copy_options::recursive);
+  std::string y = slurp(moved / "config.yaml");
+  const size_t d = y.find("  dir: ", y.find("\nvq:\n"));
+  ASSERT_NE(d, std::string::npos) << y;
+  y.replace(d, y.find('\n', d) - d, "  dir: " + other.string());
+  std::ofstream(moved / "config.yaml") << y;
+  rc = std::system((bin() + " eval " + moved.string() + " --policy-only --trials 1 --videos 0 --threads 1 --out " +
+                    (work() / "eval_other_vq").string() + " 2> " + err).c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 1);
+  EXPECT_NE(slurp(err).find(moved.string() + " was trained with the image tokenizer " + vq.string()), std::string::npos)
+      << slurp(err);
+}
+
 // The world-model stage draws a progress bar (a tick per predicted frame) like the closed loop, and --threads
 // below 1 is refused before any evaluation starts.
 TEST(EvalCli, WorldModelStageShowsProgressAndThreadsAreChecked) {
