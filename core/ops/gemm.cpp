@@ -7,7 +7,7 @@
 #include <cstring>
 #include <memory>
 
-#if defined(__AVX512F__)
+#if defined(__AVX512F__) || (defined(__AVX2__) && defined(__FMA__))
 #include <immintrin.h>
 #endif
 
@@ -20,7 +20,10 @@
 //       pack A[ic:ic+MC, pc:pc+KC] into MR-tall panels, k-major (stays in L2)
 //       for each NR panel of B (stays in L1) and MR panel of A: the micro-kernel adds an MR x NR tile of C.
 // Panels are zero-padded to whole MR / NR, so the micro-kernel never branches on edges inside its k loop; edge
-// tiles are written with masked stores (AVX-512) or a bounds-checked copy.
+// tiles are written with masked stores (AVX-512, AVX2) or a bounds-checked copy.
+// With AVX-512 or AVX2 every C element is the same sum: one fused multiply-add per k in k order within a KC block,
+// then alpha * sum + beta * C (beta 1 after the first block); only the tile shape (MR x NR) differs, so both
+// give the same bits (gemm.h; tests/core/gemm_test.cpp checks it against std::fma in that order).
 // Threads: C is cut into T rectangles (a tm x tn grid chosen to keep the blocks square), each thread runs the
 // scheme above on its own rectangle with its own packing buffers. The operand shared along the cut is packed by
 // each thread that needs it; that costs O(K (M + N)) against O(M N K / T) of arithmetic, and buys a GEMM with
@@ -30,13 +33,20 @@ namespace rynn {
 
 namespace {
 
+#if defined(__AVX512F__) || !(defined(__AVX2__) && defined(__FMA__))
 constexpr int MR = 8;    // rows of the C tile held in registers
 constexpr int NR = 32;   // columns of the C tile: two 16-float vectors
+constexpr int64_t MC = 64;    // rows of one packed A block (192 KiB: L2)
+#else
+// AVX2 (16 vector registers): a 6 x 16 tile is 12 accumulators, 2 B vectors and 1 broadcast A value.
+constexpr int MR = 6;
+constexpr int NR = 16;   // two 8-float vectors
+constexpr int64_t MC = 72;    // a multiple of MR (216 KiB: L2)
+#endif
 // Block sizes, tuned on the 2-core AMD EPYC (Zen 5: 48 KiB L1d, 1 MiB L2) this project runs on, single thread,
 // timed by thread CPU time beside OpenBLAS 0.3.21: KC 256/384/512/768 x MC 32..256 x NC 256..3072 were tried; a deep
 // KC (fewer passes over C) with a short MC won (0.92-1.0x OpenBLAS at n = 256..2048, versus 0.73x for 256/128/512).
-constexpr int64_t KC = 768;   // depth of one packed block
-constexpr int64_t MC = 64;    // rows of one packed A block (192 KiB: L2)
+constexpr int64_t KC = kGemmDepthBlock;  // depth of one packed block (the same on every build: it sets the rounding)
 constexpr int64_t NC = 1024;  // columns of one packed B block (3 MiB)
 
 // Aligned scratch owned by one thread, grown on demand and kept for the next call.
@@ -142,6 +152,61 @@ void micro_kernel(int64_t kc, const float* a, const float* b, float* C, int64_t 
     }
     _mm512_mask_storeu_ps(ci, k0, r0);
     _mm512_mask_storeu_ps(ci + 16, k1, r1);
+  }
+}
+#elif defined(__AVX2__) && defined(__FMA__)
+// As above with 8-float vectors; edge tiles load and store through lane masks.
+void micro_kernel(int64_t kc, const float* a, const float* b, float* C, int64_t ldc, float alpha, float beta, int m,
+                  int n) {
+  __m256 c0[MR], c1[MR];
+  for (int i = 0; i < MR; ++i) {
+    c0[i] = c1[i] = _mm256_setzero_ps();
+    _mm_prefetch(reinterpret_cast<const char*>(C + i * ldc), _MM_HINT_T0);
+  }
+  for (int64_t k = 0; k < kc; ++k) {
+    __m256 b0 = _mm256_load_ps(b), b1 = _mm256_load_ps(b + 8);
+    _mm_prefetch(reinterpret_cast<const char*>(b + 8 * NR), _MM_HINT_T0);
+#pragma GCC unroll 6
+    for (int i = 0; i < MR; ++i) {
+      __m256 ai = _mm256_broadcast_ss(a + i);
+      c0[i] = _mm256_fmadd_ps(ai, b0, c0[i]);
+      c1[i] = _mm256_fmadd_ps(ai, b1, c1[i]);
+    }
+    a += MR;
+    b += NR;
+  }
+  const __m256 va = _mm256_set1_ps(alpha), vb = _mm256_set1_ps(beta);
+  // The store loops run over every row with a test, fully unrolled, so c0 / c1 are indexed by constants and stay
+  // in registers (indexed by a runtime bound the compiler spills them to the stack inside the k loop: 0.4x).
+  if (n == NR) {
+#pragma GCC unroll 6
+    for (int i = 0; i < MR; ++i) {
+      if (i >= m) break;
+      float* ci = C + i * ldc;
+      __m256 r0 = _mm256_mul_ps(va, c0[i]), r1 = _mm256_mul_ps(va, c1[i]);
+      if (beta != 0.0f) {
+        r0 = _mm256_fmadd_ps(vb, _mm256_loadu_ps(ci), r0);
+        r1 = _mm256_fmadd_ps(vb, _mm256_loadu_ps(ci + 8), r1);
+      }
+      _mm256_storeu_ps(ci, r0);
+      _mm256_storeu_ps(ci + 8, r1);
+    }
+    return;
+  }
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256i k0 = _mm256_cmpgt_epi32(_mm256_set1_epi32(n), lane);      // lanes j < n
+  const __m256i k1 = _mm256_cmpgt_epi32(_mm256_set1_epi32(n - 8), lane);  // lanes 8 + j < n
+#pragma GCC unroll 6
+  for (int i = 0; i < MR; ++i) {
+    if (i >= m) break;
+    float* ci = C + i * ldc;
+    __m256 r0 = _mm256_mul_ps(va, c0[i]), r1 = _mm256_mul_ps(va, c1[i]);
+    if (beta != 0.0f) {
+      r0 = _mm256_fmadd_ps(vb, _mm256_maskload_ps(ci, k0), r0);
+      r1 = _mm256_fmadd_ps(vb, _mm256_maskload_ps(ci + 8, k1), r1);
+    }
+    _mm256_maskstore_ps(ci, k0, r0);
+    _mm256_maskstore_ps(ci + 8, k1, r1);
   }
 }
 #else

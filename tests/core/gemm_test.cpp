@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -100,3 +102,42 @@ TEST(Gemm, InsideAParallelRegionEachThreadGetsItsOwnCorrectProduct) {
   }
   for (int i = 0; i < 8; ++i) EXPECT_LT(err[i], 2e-6) << i;
 }
+
+#if defined(__AVX512F__) || (defined(__AVX2__) && defined(__FMA__))
+// The vector kernels compute each element as gemm.h says: std::fma in k order within depth blocks of
+// kGemmDepthBlock, then alpha * acc + beta * C fused. Equal to the bit, so an AVX2 build and an AVX-512 build
+// (other tile shapes, other thread splits) give the same numbers; a kernel that summed in another order, cut the
+// depth elsewhere or rounded alpha * acc + beta * C twice would differ in the last bits.
+TEST(Gemm, EveryElementIsTheFusedSumInDepthOrder) {
+  Rng rng(11);
+  for (const Case& c : {Case{37, 45, 1700, false, false, 0.7f, 0.3f, 0}, Case{13, 50, 769, true, true, 1.0f, 0.0f, 3},
+                        Case{70, 33, 500, false, true, -1.3f, 1.0f, 1}, Case{9, 130, 2000, true, false, 1.0f, 1.0f, 0}}) {
+    const int64_t lda = (c.ta ? c.M : c.K) + c.pad, ldb = (c.tb ? c.K : c.N) + c.pad, ldc = c.N + c.pad;
+    std::vector<float> A((c.ta ? c.K : c.M) * lda), B((c.tb ? c.N : c.K) * ldb), C(c.M * ldc);
+    for (auto& v : A) v = (float)rng.uniform(-1, 1);
+    for (auto& v : B) v = (float)rng.uniform(-1, 1);
+    for (auto& v : C) v = (float)rng.uniform(-1, 1);
+    std::vector<float> want = C;
+    for (int64_t i = 0; i < c.M; ++i)
+      for (int64_t j = 0; j < c.N; ++j) {
+        float acc_c = want[i * ldc + j];
+        for (int64_t p0 = 0; p0 < c.K; p0 += kGemmDepthBlock) {
+          float acc = 0.0f;
+          for (int64_t k = p0; k < std::min(c.K, p0 + kGemmDepthBlock); ++k)
+            acc = std::fma(c.ta ? A[k * lda + i] : A[i * lda + k], c.tb ? B[j * ldb + k] : B[k * ldb + j], acc);
+          const float r = c.alpha * acc, bet = p0 == 0 ? c.beta : 1.0f;
+          acc_c = bet != 0.0f ? std::fma(bet, acc_c, r) : r;
+        }
+        want[i * ldc + j] = acc_c;
+      }
+    for (int threads : {1, 2}) {
+      std::vector<float> got = C;
+      set_num_threads(threads);
+      gemm(c.ta, c.tb, c.M, c.N, c.K, c.alpha, A.data(), lda, B.data(), ldb, c.beta, got.data(), ldc);
+      int64_t diff = 0;
+      for (size_t e = 0; e < got.size(); ++e) diff += std::memcmp(&got[e], &want[e], sizeof(float)) != 0;
+      EXPECT_EQ(diff, 0) << c.M << "x" << c.N << "x" << c.K << " threads " << threads;
+    }
+  }
+}
+#endif
