@@ -131,9 +131,12 @@ int run(const std::vector<std::string>& argv) {
   std::vector<rynn::data::Episode> train_eps;
   for (auto i : split.train) train_eps.push_back(eps.at(i));
   if (train_eps.empty()) rynn::throw_error(config, ": data: no training episodes after the validation split");
-  auto image = rynn::train::image_tokenizer_for(cfg, &train_eps);
   const fs::path run_tok = fs::path(cfg.out_dir) / cfg.name / "tokenizer";
   const bool from_run = fs::exists(run_tok / "tokenizer.json");
+  if (from_run)  // the run's ids for image codes are those of the image tokenizer it was trained with
+    rynn::train::check_image_tokenizer_record(run_tok.string(), rynn::train::vq_dir(cfg),
+                                              (fs::path(cfg.out_dir) / cfg.name).string());
+  auto image = rynn::train::image_tokenizer_for(cfg, &train_eps);
   rynn::train::TokenizerSet tok = from_run ? rynn::train::TokenizerSet::load(cfg, run_tok.string(), image)
                                            : rynn::train::TokenizerSet::build(cfg, train_eps, image);
 

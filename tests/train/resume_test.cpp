@@ -276,7 +276,8 @@ TEST(TrainCli, InitFromAnotherRunKeepsItsTokenizers) {
 }
 
 // A run records the image tokenizer its codes came from (tokenizer/image_tokenizer.json); starting from it, or
-// evaluating it, with another tokenizer in vq.dir is one clear error (its image-code rows would read other codes).
+// evaluating it or printing its tokens, with another tokenizer in vq.dir is one clear error (its image-code rows
+// would read other codes).
 TEST(TrainCli, InitFromAndEvalRefuseAnotherImageTokenizer) {
   const fs::path src_run = work() / "runs" / "straight";
   ASSERT_TRUE(fs::exists(src_run / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
@@ -325,6 +326,11 @@ TEST(TrainCli, InitFromAndEvalRefuseAnotherImageTokenizer) {
                     (work() / "eval_other_vq").string() + " 2> " + err).c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 1);
   EXPECT_NE(slurp(err).find(moved.string() + " was trained with the image tokenizer " + vq.string()), std::string::npos)
+      << slurp(err);
+  // rynn data tokens on that config reads the run's tokenizer/ (its name is still "straight"): refused too.
+  rc = std::system((bin() + " data tokens " + (moved / "config.yaml").string() + " --episode 0 --t 0 2> " + err).c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 1);
+  EXPECT_NE(slurp(err).find(src_run.string() + " was trained with the image tokenizer " + vq.string()), std::string::npos)
       << slurp(err);
 }
 
