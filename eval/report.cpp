@@ -96,7 +96,10 @@ json progress_json(const sim::Progress& p) {
   json goals = json::array();
   for (const auto& g : p.goals) {
     json jg = {{"target", g.target}, {"reach_m", finite_or_null(g.reach_m)}, {"met", g.met}};
-    if (g.pick) jg["lift_m"] = g.lift_m;
+    if (g.pick) {
+      jg["lift_m"] = g.lift_m;
+      jg["close_m"] = finite_or_null(g.close_m);
+    }
     goals.push_back(jg);
   }
   return {{"stage", p.stage()},

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include <mujoco/mujoco.h>
+
 #include "sim/env.h"
 #include "sim/goals.h"
+#include "sim/panda.h"
 
 namespace rynn::sim {
 
@@ -58,16 +61,26 @@ ProgressTracker::ProgressTracker(const Env& env) {
     gp.pick = g.kind == Goal::kOn || g.kind == Goal::kInside;
     p_.goals.push_back(gp);
   }
+  grip_actuator_ = mj_name2id(env.model(), mjOBJ_ACTUATOR, "panda_grip_l");
   update(env);
 }
 
 void ProgressTracker::update(const Env& env) {
   const auto grip = env.eef_pos();
   const auto& goals = env.def().goals;
+  bool closing = false;  // the command switched to closing at this step
+  if (grip_actuator_ >= 0) {
+    // Env::step sets the finger target kFingerOpen (1 - a) / 2 from the gripper action a: a > 0.5 is below a quarter.
+    const bool now = env.data()->ctrl[grip_actuator_] < panda::kFingerOpen / 4;
+    closing = now && !closing_;
+    closing_ = now;
+  }
   for (size_t i = 0; i < goals.size(); ++i) {
     GoalProgress& gp = p_.goals[i];
     const Goal& g = goals[i];
-    gp.reach_m = std::min(gp.reach_m, dist(grip, goal_point(env, g)));
+    const double d = dist(grip, goal_point(env, g));
+    gp.reach_m = std::min(gp.reach_m, d);
+    if (closing && gp.pick && !gp.met) gp.close_m = std::min(gp.close_m, d);
     if (gp.pick) gp.lift_m = std::max(gp.lift_m, env.body_pos(g.obj)[2] - env.start_pos(g.obj)[2]);
     gp.met = goal_met(env, g);
   }

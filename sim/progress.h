@@ -23,6 +23,11 @@ struct GoalProgress {
   double lift_m = 0;   // highest target rose above its start (m); 0 for goals without a pick (drawer, button)
   bool pick = false;   // kOn / kInside: the goal is met by picking target up
   bool met = false;    // the goal held at the last step seen
+  // Pick goals on the Panda: the grip site's distance to target (m) at the best of the episode's grasps, the
+  // smallest over the steps at which the policy began to command a close (gripper action above 0.5 after one at
+  // or below it) while the goal was not met; infinity when it never did. Tells "closed off the object" from
+  // "never closed".
+  double close_m = std::numeric_limits<double>::infinity();
 };
 
 struct Progress {
@@ -51,6 +56,8 @@ class ProgressTracker {
  private:
   std::vector<std::string> movable_;
   Progress p_;
+  int grip_actuator_ = -1;  // the Panda's left finger actuator (SO100: none, no grasp distances)
+  bool closing_ = false;    // the last command closed the gripper
 };
 
 }  // namespace rynn::sim

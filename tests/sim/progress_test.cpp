@@ -2,6 +2,8 @@
 // stage / wrong-object rules on hand-made Progress values.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "sim/env.h"
 #include "sim/progress.h"
 
@@ -41,6 +43,7 @@ TEST(SimProgress, ExpertPickAndPlaceIsDoneAndMovesItsObjectFirst) {
     EXPECT_EQ(p.stage(), "done") << obj;
     EXPECT_LT(p.goals[0].reach_m, kReachedM) << obj;
     EXPECT_GT(p.goals[0].lift_m, kLiftedM) << obj;
+    EXPECT_LT(p.goals[0].close_m, 0.02) << obj;  // the expert closes with the object between its fingers
     EXPECT_EQ(p.first_moved, obj);
     EXPECT_FALSE(p.wrong_first());
   }
@@ -67,8 +70,40 @@ TEST(SimProgress, DoingNothingReachesNothing) {
   EXPECT_EQ(p.stage(), "none");
   EXPECT_GT(p.goals[0].reach_m, kReachedM);  // the home pose is well away from the bowl
   EXPECT_LT(p.goals[0].lift_m, 0.005);
+  EXPECT_TRUE(std::isinf(p.goals[0].close_m));  // the gripper was never told to close
   EXPECT_TRUE(p.first_moved.empty());
   EXPECT_FALSE(p.wrong_first());
+}
+
+TEST(SimProgress, CloseDistanceIsTheBestOfTheClosesAwayFromTheObject) {
+  auto env = Env::make("goal", 2, 0);
+  env->reset(0);
+  ProgressTracker tr(*env);
+  auto step = [&](float grip) {
+    env->step({0, 0, 0, 0, 0, 0, grip});
+    tr.update(*env);
+  };
+  auto dist_now = [&] {
+    auto a = env->eef_pos(), b = env->body_pos("bowl");
+    return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+  };
+  step(0.0f);  // half open (the drawer demos' 0) is not a close
+  EXPECT_TRUE(std::isinf(tr.progress().goals[0].close_m));
+  step(1.0f);  // closes at the home pose, far from the bowl
+  const double first = dist_now();
+  EXPECT_NEAR(tr.progress().goals[0].close_m, first, 1e-12);
+  EXPECT_GT(first, kReachedM);
+  for (int t = 0; t < 5; ++t) step(1.0f);  // still closed: no new close
+  EXPECT_NEAR(tr.progress().goals[0].close_m, first, 1e-12);
+  // Open, move down toward the table (nearer the bowl's height), close again: the nearer close counts.
+  step(-1.0f);
+  for (int t = 0; t < 15; ++t) {
+    env->step({0, 0, -1, 0, 0, 0, -1});
+    tr.update(*env);
+  }
+  ASSERT_LT(dist_now(), first);
+  step(1.0f);
+  EXPECT_NEAR(tr.progress().goals[0].close_m, dist_now(), 1e-12);
 }
 
 TEST(SimProgress, DrawerGoalReachesTheHandle) {
