@@ -177,7 +177,8 @@ void micro_kernel(int64_t kc, const float* a, const float* b, float* C, int64_t 
   }
   const __m256 va = _mm256_set1_ps(alpha), vb = _mm256_set1_ps(beta);
   // The store loops run over every row with a test, fully unrolled, so c0 / c1 are indexed by constants and stay
-  // in registers (indexed by a runtime bound the compiler spills them to the stack inside the k loop: 0.4x).
+  // in registers (indexed by a runtime bound the compiler kept them on the stack inside the k loop: 0.35x).
+  // Full tiles store plainly, edge tiles through lane masks.
   if (n == NR) {
 #pragma GCC unroll 6
     for (int i = 0; i < MR; ++i) {
