@@ -37,7 +37,10 @@ inline void exp_chunk(const float* x, float shift, float scale, float* y) {
     b = std::fma(b, r, kP5);
     a = std::fma(a, r3, b);
     float p = std::fma(a, r2, c);
-    float pow2 = std::bit_cast<float>((uint32_t)(int32_t)(m + 127.0f) << 23);  // m + 127 in [0, 255]
+    // 2^m: m + 127 is a whole number in [0, 255], so m + 127 + 2^23 holds it in its low mantissa bits, and the
+    // shift moves them into the exponent field (and everything above out). No float-to-int conversion, so a NaN
+    // input (whose m is NaN) is no undefined behaviour: whatever its bits shift to, p is NaN and so is y.
+    float pow2 = std::bit_cast<float>(std::bit_cast<uint32_t>(m + 127.0f + 8388608.0f) << 23);
     y[k] = p * pow2 * scale;
   }
 }
