@@ -49,8 +49,13 @@ int main() {
   rynn::Rng rng(7);
   std::vector<float> x(n * rows), y(x.size()), z(x.size());
   for (auto& v : x) v = (float)rng.uniform(-30, 0);
-  double rynn_ns = best_ns_per_elem([&] { for (int64_t r = 0; r < rows; ++r) rynn::exp_shift(x.data() + r * n, 0.0f, 1.0f, y.data() + r * n, n); }, n * rows);
-  double eigen_ns = best_ns_per_elem([&] { for (int64_t r = 0; r < rows; ++r) eigen_exp_shift(x.data() + r * n, 0.0f, z.data() + r * n, n); }, n * rows);
+  auto run_rynn = [&] {
+    for (int64_t r = 0; r < rows; ++r) rynn::exp_shift(x.data() + r * n, 0.0f, 1.0f, y.data() + r * n, n);
+  };
+  auto run_eigen = [&] {
+    for (int64_t r = 0; r < rows; ++r) eigen_exp_shift(x.data() + r * n, 0.0f, z.data() + r * n, n);
+  };
+  double rynn_ns = best_ns_per_elem(run_rynn, n * rows), eigen_ns = best_ns_per_elem(run_eigen, n * rows);
   const int64_t m = 1 << 20;
   int64_t differ = 0;
   uint64_t h = 1469598103934665603ull;  // FNV-1a over the bits of the first 2^20 results
