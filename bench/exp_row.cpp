@@ -4,25 +4,19 @@
 // 2^20 results differ in their bits between the two, and a hash of rynn's results, which is the same on every
 // machine (AVX-512, AVX2 or SSE build): 168cb03c921ea18d. One JSON object.
 // Usage: build/bench/exp_row
-#include <time.h>
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <bit>
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <vector>
 
+#include "bench/cpu_time.h"
 #include "core/ops/row_math.h"
 #include "core/rng.h"
 
 namespace {
-double cpu_s() {
-  timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-
 // Eigen's exp as the row kernel used it: fixed 16-float chunks (n here is a multiple of 16).
 void eigen_exp_shift(const float* x, float shift, float* y, int64_t n) {
   using Chunk = Eigen::Array<float, 16, 1>;
@@ -36,9 +30,9 @@ template <class F>
 double best_ns_per_elem(F&& f, int64_t elems) {
   double best = 1e30;
   for (int r = 0; r < 15; ++r) {
-    double t0 = cpu_s();
+    double t0 = thread_cpu_s();
     f();
-    best = std::min(best, cpu_s() - t0);
+    best = std::min(best, thread_cpu_s() - t0);
   }
   return best * 1e9 / (double)elems;
 }
@@ -60,9 +54,7 @@ int main() {
   int64_t differ = 0;
   uint64_t h = 1469598103934665603ull;  // FNV-1a over the bits of the first 2^20 results
   for (int64_t i = 0; i < m; ++i) {
-    uint32_t a, b;
-    std::memcpy(&a, &y[i], 4);
-    std::memcpy(&b, &z[i], 4);
+    uint32_t a = std::bit_cast<uint32_t>(y[i]), b = std::bit_cast<uint32_t>(z[i]);
     differ += a != b;
     h = (h ^ a) * 1099511628211ull;
   }

@@ -3,34 +3,28 @@
 // then the four transpose combinations at n = 1024. Prints one JSON object per line.
 // Usage: env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE build/bench/gemm_cpu_time
 #include <cblas.h>
-#include <time.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <vector>
 
+#include "bench/cpu_time.h"
 #include "core/ops/gemm.h"
 #include "core/rng.h"
 #include "core/threading.h"
 
 namespace {
-double cpu_s() {
-  timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-
 double best_gflops(int n, bool ta, bool tb, bool openblas, const std::vector<float>& A, const std::vector<float>& B,
                    std::vector<float>& C, int reps) {
   double best = 1e30;
   for (int r = 0; r < reps; ++r) {
-    double t0 = cpu_s();
+    double t0 = thread_cpu_s();
     if (openblas)
       cblas_sgemm(CblasRowMajor, ta ? CblasTrans : CblasNoTrans, tb ? CblasTrans : CblasNoTrans, n, n, n, 1.0f,
                   A.data(), n, B.data(), n, 0.0f, C.data(), n);
     else
       rynn::gemm(ta, tb, n, n, n, 1.0f, A.data(), n, B.data(), n, 0.0f, C.data(), n);
-    best = std::min(best, cpu_s() - t0);
+    best = std::min(best, thread_cpu_s() - t0);
   }
   return 2.0 * n * n * n / best / 1e9;
 }

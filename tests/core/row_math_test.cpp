@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <algorithm>
+#include <bit>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -54,11 +55,7 @@ TEST(RowMath, InPlaceEqualsOutOfPlace) {
 }
 
 namespace {
-uint32_t bits_of(float v) {
-  uint32_t b;
-  std::memcpy(&b, &v, 4);
-  return b;
-}
+uint32_t bits_of(float v) { return std::bit_cast<uint32_t>(v); }
 
 // The exp every machine must give, one element at a time, written differently from the kernel: 2^m by ldexp
 // (exact), the clamp and the final max as comparisons. Eigen's AVX-512 exponent-bit trick makes 2^-127 zero.
