@@ -59,7 +59,7 @@ class Predictor : public rynn::eval::FramePredictor, public rynn::eval::FrameRef
 
 int run(const std::vector<std::string>& argv) {
   using namespace rynn;
-  app::Args a("eval", argv, {"--suite", "--tasks", "--trials", "--head", "--out", "--videos", "--replan", "--threads", "--open-loop",
+  app::Args a("eval", argv, {"--suite", "--tasks", "--trials", "--head", "--out", "--videos", "--replan", "--ensemble", "--threads", "--open-loop",
                                  "--open-loop-stride", "--open-loop-until", "--open-loop-dump", "--starts", "--decode", "--gripper"},
               {"--wm-only", "--policy-only", "--blind"});
   if (a.positional().size() != 1) throw_error("rynn eval: expected one RUN_DIR (see rynn eval --help)");
@@ -168,7 +168,14 @@ int run(const std::vector<std::string>& argv) {
     ro.video_dir = (fs::path(out) / "videos").string();
     train::ModelPolicyOptions po;
     po.head = head;
-    po.replan = a.get_int("--replan", cfg.eval.replan);
+    // --ensemble m given: temporal ensembling, with no re-planning unless --replan is given too (an error).
+    po.ensemble = a.get_double("--ensemble", cfg.eval.ensemble);
+    if (po.ensemble < 0 && po.ensemble != -1)
+      throw_error("rynn eval: --ensemble (eval.ensemble) must be -1 (off) or >= 0, got ", po.ensemble);
+    po.replan = a.get_int("--replan", a.has("--ensemble") ? 0 : cfg.eval.replan);
+    if (po.ensemble >= 0 && po.replan > 0)
+      throw_error("rynn eval: --ensemble predicts a chunk every step; it excludes --replan (eval.replan) ", po.replan);
+    rep.meta["ensemble"] = po.ensemble;
     po.blind = a.has("--blind");
     po.decode = decode;
     po.gripper_levels = levels;
@@ -256,13 +263,17 @@ int run(const std::vector<std::string>& argv) {
 
 RYNN_COMMAND("eval", "evaluate a trained run: success rate, world-model metrics, Hz -> report.{json,md}",
              "usage: rynn eval RUN_DIR [--suite S] [--tasks 0,3] [--trials N] [--head continuous|discrete]\n"
-             "                 [--wm-only | --policy-only] [--blind] [--replan n] [--videos N] [--threads 2] [--open-loop 4]\n"
+             "                 [--wm-only | --policy-only] [--blind] [--replan n | --ensemble m] [--videos N] [--threads 2]\n"
+             "                 [--open-loop 4]\n"
              "                 [--open-loop-stride 5] [--open-loop-until T] [--open-loop-dump FILE.jsonl]\n"
              "                 [--starts eval|train|val]\n"
              "                 [--decode auto|parallel|causal] [--gripper levels|binary]\n"
              "                 [--out DIR]\n"
              "Closed loop (LIBERO protocol): per task N trials from the fixed initial states, 10 wait steps, then\n"
              "the policy until success or the step limit; chunks execute open-loop (or re-plan every n steps).\n"
+             "--ensemble m: ACT's temporal ensembling: a chunk every step (K times the model calls), each step's\n"
+             "action the average of the chunks covering it, the oldest weighted most (exp(-m * age); ACT: 0.01),\n"
+             "the gripper snapped after the average. Recorded as meta.ensemble (-1: off).\n"
              "--trials 0 skips the closed loop (an open-loop probe alone). --starts train|val starts the trials from\n"
              "the first recorded states of the run's training (or held-out) episodes instead of the evaluation states:\n"
              "the layouts it learnt from, against new ones (default eval).\n"

@@ -1,7 +1,6 @@
 #include "eval/chunk_policy.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include "core/check.h"
 
@@ -18,7 +17,7 @@ void ChunkPolicy::reset() {
   t_ = 0;
   queue_.clear();
   queue_pos_ = queue_limit_ = 0;
-  history_.clear();
+  ensemble_.reset();
   reset_model();
 }
 
@@ -37,28 +36,12 @@ std::vector<float> ChunkPolicy::act(const sim::Observation& obs) {
     ++t_;
     return queue_[queue_pos_++];
   }
-  // Temporal ensembling: add this step's chunk, drop chunks that no longer cover t_.
-  Pending p{t_, predict_chunk(obs)};
+  // Temporal ensembling: add this step's chunk, average what covers t_.
+  auto c = predict_chunk(obs);
   ++predictions_;
-  check_chunk(p.actions);
-  RYNN_CHECK(history_.empty() || history_[0].actions[0].size() == p.actions[0].size()) << "action size changed";
-  history_.push_back(std::move(p));
-  std::vector<Pending> keep;
-  for (auto& h : history_)
-    if (h.start + static_cast<int>(h.actions.size()) > t_) keep.push_back(std::move(h));
-  history_ = std::move(keep);
-  // history_ is in creation order: index 0 is the oldest chunk.
-  const size_t d = history_[0].actions[0].size();
-  std::vector<double> sum(d, 0.0);
-  double wsum = 0;
-  for (size_t i = 0; i < history_.size(); ++i) {
-    const double w = std::exp(-opt_.ensemble_m * static_cast<double>(i));
-    const auto& a = history_[i].actions[t_ - history_[i].start];
-    for (size_t j = 0; j < d; ++j) sum[j] += w * a[j];
-    wsum += w;
-  }
-  std::vector<float> out(d);
-  for (size_t j = 0; j < d; ++j) out[j] = static_cast<float>(sum[j] / wsum);
+  check_chunk(c);
+  ensemble_.add(t_, std::move(c));
+  std::vector<float> out = ensemble_.action(t_);
   ++t_;
   return out;
 }

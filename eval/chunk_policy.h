@@ -4,13 +4,13 @@
 // returns one action per act() call:
 //  - kOpenLoop: predict, execute all K actions, predict again (re-plan every K steps);
 //  - kReplan:   predict, execute the first `replan_every` (n <= K) actions, predict again;
-//  - kEnsemble: ACT temporal ensembling: predict at EVERY step; the action for step t averages the
-//               predictions made for t by all chunks still covering t, chunk i (i = 0 the oldest) weighted
-//               w_i = exp(-m * i), m = ensemble_m (0.01 as in ACT), weights normalised to sum 1.
+//  - kEnsemble: ACT temporal ensembling (sim/temporal_ensemble.h): predict at EVERY step, average the
+//               predictions for the step, m = ensemble_m (0.01 as in ACT).
 #include <functional>
 #include <vector>
 
 #include "sim/policy.h"
+#include "sim/temporal_ensemble.h"
 
 namespace rynn::eval {
 
@@ -25,7 +25,7 @@ struct ChunkOptions {
 
 class ChunkPolicy : public sim::Policy {
  public:
-  explicit ChunkPolicy(ChunkOptions opt = {}) : opt_(opt) {}
+  explicit ChunkPolicy(ChunkOptions opt = {}) : opt_(opt), ensemble_(opt.ensemble_m) {}
   void reset() override;
   std::vector<float> act(const sim::Observation& obs) final;
   int predictions() const { return predictions_; }  // predict_chunk calls since construction
@@ -36,15 +36,11 @@ class ChunkPolicy : public sim::Policy {
   virtual void reset_model() {}
 
  private:
-  struct Pending {
-    int start = 0;  // step the chunk's action 0 is for
-    ActionChunk actions;
-  };
   ChunkOptions opt_;
   int t_ = 0;  // steps since reset
   ActionChunk queue_;  // open-loop / replan: actions still to execute
   int queue_pos_ = 0, queue_limit_ = 0;
-  std::vector<Pending> history_;  // ensemble: chunks that still cover some step >= t_
+  sim::TemporalEnsemble ensemble_;  // ensemble: chunks that still cover some step >= t_
   int predictions_ = 0;
 };
 

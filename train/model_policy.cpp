@@ -1,5 +1,6 @@
 #include "train/model_policy.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <set>
@@ -76,8 +77,10 @@ float snap_gripper(float v, const std::vector<float>& levels) {
 }
 
 ModelPolicy::ModelPolicy(const LoadedRun& run, const std::string& instruction, ModelPolicyOptions opt)
-    : run_(run), opt_(std::move(opt)), decode_(decode_mode(run.cfg, opt_.decode)) {
+    : run_(run), opt_(std::move(opt)), decode_(decode_mode(run.cfg, opt_.decode)), ensemble_(std::max(0.0, opt_.ensemble)) {
   if (opt_.head.empty()) opt_.head = run.cfg.model.head;
+  if (opt_.ensemble >= 0 && opt_.replan > 0)
+    throw_error("temporal ensembling (ensemble ", opt_.ensemble, ") predicts every step: replan must be 0, got ", opt_.replan);
   prompt_ = run.tok.prompt_ids(opt_.blind ? "" : instruction);
 }
 
@@ -85,9 +88,11 @@ void ModelPolicy::reset() {
   history_.clear();
   queue_.clear();
   since_plan_ = 0;
+  t_ = 0;
+  ensemble_.reset();
 }
 
-std::vector<std::vector<float>> ModelPolicy::predict_chunk(const sim::Observation& obs) {
+std::vector<std::vector<float>> ModelPolicy::predict_chunk(const sim::Observation& obs, bool snap) {
   auto t0 = std::chrono::steady_clock::now();
   const RunConfig& cfg = run_.cfg;
   history_.push_back(encode_frame(run_, obs, opt_.episode_frames));
@@ -141,7 +146,7 @@ std::vector<std::vector<float>> ModelPolicy::predict_chunk(const sim::Observatio
     }
   }
   // The gripper takes one of a few commands: LIBERO's binary one, or the levels the demos used.
-  if (D == 7)
+  if (D == 7 && snap)
     for (auto& v : chunk) v[6] = snap_gripper(v[6], opt_.gripper_levels);
   model_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++chunks_;
@@ -149,6 +154,13 @@ std::vector<std::vector<float>> ModelPolicy::predict_chunk(const sim::Observatio
 }
 
 std::vector<float> ModelPolicy::act(const sim::Observation& obs) {
+  if (opt_.ensemble >= 0) {
+    // A chunk every step, its gripper left continuous so the average can be snapped once.
+    ensemble_.add(t_, predict_chunk(obs, false));
+    std::vector<float> a = ensemble_.action(t_++);
+    if (a.size() == 7) a[6] = snap_gripper(a[6], opt_.gripper_levels);
+    return a;
+  }
   if (queue_.empty() || (opt_.replan > 0 && since_plan_ >= opt_.replan)) {
     auto c = predict_chunk(obs);
     queue_.assign(c.begin(), c.end());

@@ -1,6 +1,8 @@
 #pragma once
 // A trained run as a sim::Policy: each call to act() returns the next action of the current chunk; a new chunk
-// is predicted from the observation when the chunk is used up (open loop) or every `replan` steps.
+// is predicted from the observation when the chunk is used up (open loop) or every `replan` steps, or at every
+// step with ACT's temporal ensembling (`ensemble` >= 0, sim/temporal_ensemble.h; the gripper snapped after the
+// average).
 // Continuous head: one forward over the prompt (text, state, M frames), the Action Transformer emits K x D in
 // normalised space, mapped back with the run's action statistics. Discrete head: K action blocks decoded
 // greedily, in parallel under the action mask, or block by block under the causal mask when the run was trained
@@ -12,6 +14,7 @@
 
 #include "nn/action_decoding.h"
 #include "sim/policy.h"
+#include "sim/temporal_ensemble.h"
 #include "train/trainer.h"
 
 namespace rynn::train {
@@ -29,6 +32,7 @@ struct ModelPolicyOptions {
   // The observations hold a run's episode frames (train::load_episodes: already cropped to data.crop and at
   // data.image_size), as the open-loop error feeds them, not camera frames: they are encoded as they are.
   bool episode_frames = false;
+  double ensemble = -1;  // >= 0: temporal ensembling with weight decay m (replan must be 0); < 0: off
 };
 // The front and wrist pixels (data.image_size square; wrist empty unless sequence.wrist) a policy encodes: camera
 // frames are cropped to data.crop and resized as train::load_episodes does; episode frames are used as they are.
@@ -54,8 +58,9 @@ class ModelPolicy : public sim::Policy {
   ModelPolicy(const LoadedRun& run, const std::string& instruction, ModelPolicyOptions opt = {});
   void reset() override;
   std::vector<float> act(const sim::Observation& obs) override;
-  // The chunk (K x D raw actions) the model predicts for an observation history ending at `obs`.
-  std::vector<std::vector<float>> predict_chunk(const sim::Observation& obs);
+  // The chunk (K x D raw actions) the model predicts for an observation history ending at `obs` (appended to
+  // the frame history); a 7-D arm's gripper command snapped (snap_gripper) unless `snap` is false.
+  std::vector<std::vector<float>> predict_chunk(const sim::Observation& obs, bool snap = true);
   double model_seconds() const { return model_s_; }
   int64_t chunks() const { return chunks_; }
 
@@ -67,6 +72,8 @@ class ModelPolicy : public sim::Policy {
   std::deque<tok::Frame> history_;
   std::deque<std::vector<float>> queue_;
   int64_t since_plan_ = 0, chunks_ = 0;
+  int t_ = 0;                        // steps since reset (ensemble)
+  sim::TemporalEnsemble ensemble_;
   double model_s_ = 0;
 };
 

@@ -136,6 +136,10 @@ void EvalConfig::visit(ConfigVisitor& v) {
   v.field("trials", trials, "episodes per task", at_least(1));
   v.field("wait_steps", wait_steps, "steps of [0,0,0,0,0,0,-1] before the policy acts", at_least(0));
   v.field("replan", replan, "re-plan every n steps (0: execute each chunk open-loop)", at_least(0));
+  v.field("ensemble", ensemble,
+          "ACT temporal ensembling with weight decay m (>= 0: a chunk every step, the overlapping predictions for a "
+          "step averaged, the oldest weighted most; ACT's m 0.01), -1: off (replan applies)",
+          at_least(-1));
   v.field("wm_episodes", wm_episodes, "held-out episodes for world-model metrics", at_least(0));
   v.field("wm_steps", wm_steps, "frames rolled out per world-model episode", at_least(1));
   v.field("videos", videos, "rollout videos written", at_least(0));

@@ -124,6 +124,7 @@ struct EvalConfig {
   int64_t trials = 50;
   int64_t wait_steps = 10;
   int64_t replan = 0;           // execute chunk open-loop (0) or re-plan every n steps
+  double ensemble = -1;         // >= 0: ACT temporal ensembling, a chunk every step, weights exp(-m * age)
   int64_t wm_episodes = 4;      // held-out episodes for world-model metrics
   int64_t wm_steps = 8;         // frames rolled out per episode
   int64_t videos = 2;

@@ -247,6 +247,40 @@ TEST(EvalCli, StartsFromTrainingEpisodes) {
   EXPECT_NE(e.find("--starts must be eval, train or val, got 'everywhere'"), std::string::npos) << e;
 }
 
+// --ensemble m: ACT's temporal ensembling (the averaging itself: ChunkPolicy.TemporalEnsemblingWeightsOldestFirst,
+// through the same sim::TemporalEnsemble). The closed loop then takes other actions than open-loop chunks, so the
+// trial's nearest approach to its item differs; the report records m; bad values and --replan with it are errors.
+TEST(EvalCli, TemporalEnsembling) {
+  fs::path run = work() / "runs" / "straight";
+  ASSERT_TRUE(fs::exists(run / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
+  auto reach = [&](const std::string& flags, const std::string& name) {
+    fs::path out = work() / name;
+    fs::remove_all(out);
+    EXPECT_EQ(sh(bin() + " eval " + run.string() + " --policy-only --tasks 0 --trials 1 --videos 0 --threads 1 --open-loop 0 " +
+                 flags + " --out " + out.string()),
+              0);
+    auto j = nlohmann::json::parse(std::ifstream(out / "report.json"));
+    const auto& ep = j.at("suites").begin().value().at("tasks").at(0).at("episodes").at(0);
+    return std::pair{j.at("meta").at("ensemble").get<double>(), ep.at("progress").at("goals").at(0).at("reach_m").get<double>()};
+  };
+  const auto [m_open, reach_open] = reach("", "eval_open");
+  const auto [m_ens, reach_ens] = reach("--ensemble 0.01", "eval_ens");
+  EXPECT_EQ(m_open, -1.0);
+  EXPECT_EQ(m_ens, 0.01);
+  EXPECT_NE(reach_open, reach_ens);
+  const auto [m_again, reach_again] = reach("--ensemble 0.01", "eval_ens2");
+  EXPECT_EQ(reach_again, reach_ens);  // deterministic
+  std::string err = (work() / "ens_err.txt").string();
+  for (const std::string& bad : {"--ensemble -0.5", "--ensemble 0.01 --replan 2"}) {
+    int rc = std::system((bin() + " eval " + run.string() + " --policy-only --trials 1 --open-loop 0 " + bad + " --out " +
+                          (work() / "eval_bad").string() + " 2> " + err).c_str());
+    EXPECT_EQ(WEXITSTATUS(rc), 1) << bad;
+    std::ifstream in(err);
+    std::string e((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_NE(e.find("--ensemble"), std::string::npos) << bad << ": " << e;
+  }
+}
+
 // train.init_from on other data (task 2 alone; the source trained on tasks 0 and 1): the new run takes the source
 // run's text BPE and bins, so its vocabulary is the source's and the weights load (built from task 2's
 // instruction alone, the BPE would differ and the same ids would mean other text).
