@@ -99,6 +99,7 @@ json progress_json(const sim::Progress& p) {
     if (g.pick) {
       jg["lift_m"] = g.lift_m;
       jg["close_m"] = finite_or_null(g.close_m);
+      jg["close_offset"] = std::isfinite(g.close_m) ? json(g.close_offset) : json(nullptr);
     }
     goals.push_back(jg);
   }

@@ -78,9 +78,13 @@ void ProgressTracker::update(const Env& env) {
   for (size_t i = 0; i < goals.size(); ++i) {
     GoalProgress& gp = p_.goals[i];
     const Goal& g = goals[i];
-    const double d = dist(grip, goal_point(env, g));
+    const auto point = goal_point(env, g);
+    const double d = dist(grip, point);
     gp.reach_m = std::min(gp.reach_m, d);
-    if (closing && gp.pick && !gp.met) gp.close_m = std::min(gp.close_m, d);
+    if (closing && gp.pick && !gp.met && d < gp.close_m) {
+      gp.close_m = d;
+      for (int k = 0; k < 3; ++k) gp.close_offset[k] = grip[k] - point[k];
+    }
     if (gp.pick) gp.lift_m = std::max(gp.lift_m, env.body_pos(g.obj)[2] - env.start_pos(g.obj)[2]);
     gp.met = goal_met(env, g);
   }

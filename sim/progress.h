@@ -3,6 +3,7 @@
 // goal names, did that object leave the table, which object moved first (the instruction's, or another)? A
 // policy that fails every trial can fail by reaching for the wrong object, by missing the grasp or by
 // dropping the object short of its place; success alone does not say which. Read from privileged sim state.
+#include <array>
 #include <limits>
 #include <string>
 #include <vector>
@@ -28,6 +29,10 @@ struct GoalProgress {
   // or below it) while the goal was not met; infinity when it never did. Tells "closed off the object" from
   // "never closed".
   double close_m = std::numeric_limits<double>::infinity();
+  // At that grasp: grip site minus the target's point (m, world x forward, y left, z up; |close_offset| =
+  // close_m): which way the grasp missed (a descent that stopped high, a reach short in depth). Zeros when
+  // close_m is infinite.
+  std::array<double, 3> close_offset{0, 0, 0};
 };
 
 struct Progress {

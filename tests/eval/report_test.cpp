@@ -33,7 +33,10 @@ TaskResult fake_task(int id, const std::string& name, int successes, int trials,
     // Progress: successes are done; of the failures, even ones carried the object, odd ones moved the plate first.
     const bool carried = !e.success && i % 2 == 0;
     e.progress.goals = {{name, carried || e.success ? 0.01 : 0.2, carried || e.success ? 0.1 : 0.0, true, e.success}};
-    if (carried || e.success) e.progress.goals[0].close_m = 0.015;  // the others never closed (infinity)
+    if (carried || e.success) {  // the others never closed (infinity)
+      e.progress.goals[0].close_m = 0.015;
+      e.progress.goals[0].close_offset = {0.009, 0.0, 0.012};
+    }
     e.progress.first_moved = e.success || carried ? name : "plate";
     t.episodes.push_back(e);
   }
@@ -141,10 +144,12 @@ TEST(Report, JsonMarkdownAndPlots) {
   EXPECT_TRUE(e7.at("distractor_moved").is_null());
   EXPECT_DOUBLE_EQ(e7.at("goals").at(0).at("reach_m").get<double>(), 0.2);
   EXPECT_TRUE(e7.at("goals").at(0).at("close_m").is_null());  // never closed
+  EXPECT_TRUE(e7.at("goals").at(0).at("close_offset").is_null());
   const auto& e8 = t0.at("episodes").at(8).at("progress");
   EXPECT_EQ(e8.at("stage"), "lifted");
   EXPECT_DOUBLE_EQ(e8.at("goals").at(0).at("lift_m").get<double>(), 0.1);
   EXPECT_DOUBLE_EQ(e8.at("goals").at(0).at("close_m").get<double>(), 0.015);
+  EXPECT_EQ(e8.at("goals").at(0).at("close_offset"), nlohmann::json({0.009, 0.0, 0.012}));
   EXPECT_EQ(t0.at("episodes").at(0).at("progress").at("stage"), "done");
   EXPECT_FALSE(t0.contains("setting"));
   const auto& so_j = j.at("suites").at("so100_block");

@@ -104,6 +104,12 @@ TEST(SimProgress, CloseDistanceIsTheBestOfTheClosesAwayFromTheObject) {
   ASSERT_LT(dist_now(), first);
   step(1.0f);
   EXPECT_NEAR(tr.progress().goals[0].close_m, dist_now(), 1e-12);
+  // Its offset: the grip site minus the bowl, component by component, of length close_m.
+  const auto& off = tr.progress().goals[0].close_offset;
+  const auto a = env->eef_pos(), b = env->body_pos("bowl");
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(off[k], a[k] - b[k], 1e-12) << k;
+  EXPECT_NEAR(std::sqrt(off[0] * off[0] + off[1] * off[1] + off[2] * off[2]), tr.progress().goals[0].close_m, 1e-12);
+  EXPECT_GT(off[2], 0.0);  // the grip site is above the bowl
 }
 
 TEST(SimProgress, DrawerGoalReachesTheHandle) {
