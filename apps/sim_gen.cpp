@@ -42,8 +42,8 @@ std::vector<int> parse_tasks(const std::string& s, int n, const std::string& sui
 RYNN_COMMAND(
     "sim gen", "generate scripted-expert demonstrations (LIBERO HDF5 or LeRobot)",
     "usage: rynn sim gen --suite S [--tasks 0,3] --demos N --out DIR [--format libero|lerobot] [--res 128] [--seed 0]\n"
-    "                    [--shared-layouts] [--exec-noise 0]\n"
-    "       rynn sim gen --suite S [--tasks 0,3] --dry-run [--inits 50] [--seed 0] [--exec-noise 0]\n\n"
+    "                    [--shared-layouts] [--exec-noise 0 [--exec-noise-symmetric]]\n"
+    "       rynn sim gen --suite S [--tasks 0,3] --dry-run [--inits 50] [--seed 0] [--exec-noise 0 [--exec-noise-symmetric]]\n\n"
     "Runs each task's scripted expert from fresh initial states (never the 50 evaluation states) until N\n"
     "episodes succeed (at most 2N+10 tries) and keeps only the successful ones.\n"
     "  --format libero   (default) DIR/<task_name>_demo.hdf5 per task, LIBERO layout (Panda suites only)\n"
@@ -51,14 +51,17 @@ RYNN_COMMAND(
     "  --shared-layouts  demo k of every task starts from the same layout (tasks of one scene then differ\n"
     "                    only by their instruction at the first step; data.shared_layouts in a run config)\n"
     "  --exec-noise S    std of Gaussian noise on the executed position actions (the recorded ones stay the\n"
-    "                    expert's: DART, demos that show it correcting; data.exec_noise in a run config)\n"
+    "                    expert's: DART, demos that show it correcting; data.exec_noise in a run config),\n"
+    "                    clamped to [-1, 1] (which moves large commands less than recorded)\n"
+    "  --exec-noise-symmetric  the noise truncated symmetrically about each command instead, so the executed\n"
+    "                    command equals the recorded one on average (data.exec_noise_symmetric)\n"
     "  --dry-run         no rendering, no files: the expert's success over the first --inits evaluation states\n"
     "The same --seed gives the same files. Progress goes to stderr; a JSON summary with the expert's success\n"
     "rate per task to stdout.",
     [](const std::vector<std::string>& argv) -> int {
       using namespace rynn;
       app::Args args("sim gen", argv, {"--suite", "--tasks", "--demos", "--out", "--format", "--res", "--seed", "--inits", "--exec-noise"},
-                     {"--dry-run", "--shared-layouts"});
+                     {"--dry-run", "--shared-layouts", "--exec-noise-symmetric"});
       const auto t0 = std::chrono::steady_clock::now();
       const std::string suite = args.require("--suite");
       const auto infos = sim::tasks(suite);
@@ -101,6 +104,7 @@ RYNN_COMMAND(
             sim::RolloutOptions opt;
             opt.record = false;
             opt.exec_noise = exec_noise;
+            opt.exec_noise_symmetric = args.has("--exec-noise-symmetric");
             opt.exec_noise_seed = sim::demo_noise_seed(seed, id, k);
             ok += sim::run_episode(*env, *expert, k, opt).success;
             std::fprintf(stderr, "\r%s/%d %-40s success %d/%d (%d tried)   ", suite.c_str(), id, env->info().name.c_str(), ok,
@@ -121,6 +125,7 @@ RYNN_COMMAND(
         opt.format = format;
         opt.shared_layouts = args.has("--shared-layouts");
         opt.exec_noise = exec_noise;
+        opt.exec_noise_symmetric = args.has("--exec-noise-symmetric");
         for (const auto& r : train::generate_demos(out, opt)) {
           add_task(infos.at(r.task), (int)r.attempts, (int)r.successes);
           summary["tasks"].back()["file"] = r.file;

@@ -1,10 +1,17 @@
 #include "sim/rollout.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/rng.h"
 
 namespace rynn::sim {
+
+float noisy_command(float a, float n, bool symmetric) {
+  if (!symmetric) return std::clamp(a + n, -1.0f, 1.0f);
+  const float room = std::max(0.0f, 1.0f - std::abs(a));
+  return std::clamp(a + std::clamp(n, -room, room), -1.0f, 1.0f);
+}
 
 EpisodeRecord run_episode(Env& env, Policy& policy, int init_index, const RolloutOptions& opt) {
   EpisodeRecord r;
@@ -30,7 +37,7 @@ EpisodeRecord run_episode(Env& env, Policy& policy, int init_index, const Rollou
     std::vector<float> executed = a;
     if (opt.exec_noise > 0 && panda)
       for (int k = 0; k < 3; ++k)
-        executed[k] = std::clamp(executed[k] + static_cast<float>(opt.exec_noise * noise.normal()), -1.0f, 1.0f);
+        executed[k] = noisy_command(executed[k], static_cast<float>(opt.exec_noise * noise.normal()), opt.exec_noise_symmetric);
     obs = env.step(executed);
     if (env.diverged()) break;
     if (env.success()) {

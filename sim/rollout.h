@@ -23,11 +23,19 @@ struct RolloutOptions {
   bool stop_on_success = true;
   bool demo_init = false;    // start from Env::reset_demo(init_index) instead of evaluation state init_index
   // DART (Laskey et al. 2017): Gaussian noise of this std added to the 3 position dims of the action the Panda
-  // executes (clamped to [-1, 1]), while the policy's own action is recorded. A closed-loop expert then shows how
-  // it corrects from states its clean demos never visit. 0: none; SO100 (joint targets): not applied.
+  // executes, while the policy's own action is recorded. A closed-loop expert then shows how it corrects from
+  // states its clean demos never visit. 0: none; SO100 (joint targets): not applied.
   double exec_noise = 0.0;
   uint64_t exec_noise_seed = 0;
+  // false (as before 2026-12-24): executed = clamp(a + noise, -1, 1). The clamp biases every large command toward
+  // 0 (a saturated one moves 0.8 of itself on average at std 0.5), so the demos' recorded commands overstate the
+  // motion they made: the Object DART demos move 0.90 cm per recorded x unit, clean ones 1.23 (docs/RESULTS.md).
+  // true: executed = a + clamp(noise, -(1 - |a|), 1 - |a|): the noise truncated symmetrically about a, so the
+  // executed command is a on average and in [-1, 1] (a saturated command runs clean).
+  bool exec_noise_symmetric = false;
 };
+// One executed position command: a plus the noise sample n, as RolloutOptions::exec_noise_symmetric says.
+float noisy_command(float a, float n, bool symmetric);
 
 // The k-th demonstration start for a seed: an index for Env::reset_demo (fresh layouts, never one of the 50
 // evaluation states). The same seed gives the same starts; seeds below 1000 give disjoint ones. Shared by

@@ -18,6 +18,10 @@ void DataConfig::visit(ConfigVisitor& v) {
           "when generating: std of Gaussian noise on the executed position actions, not the recorded ones (DART: "
           "demos that show the expert correcting); 0: none",
           non_negative());
+  v.field("exec_noise_symmetric", exec_noise_symmetric,
+          "when generating with exec_noise: truncate the noise symmetrically about each command, so the executed "
+          "command is the recorded one on average (false, as before 2026-12-24: clamp(a + noise) to [-1, 1], which "
+          "makes large commands move less than recorded)");
   v.field("image_size", image_size, "frames are resized to this square size", at_least(8));
   v.section("crop", "front camera: the part of each frame kept before the resize, as fractions of the upright frame "
             "(the same box in training, evaluation and the tokenizer; the wrist view is not cropped)",

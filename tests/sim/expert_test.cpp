@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/rng.h"
 #include "sim/env.h"
 #include "sim/goals.h"
 #include "sim/rollout.h"
@@ -250,6 +251,45 @@ TEST(SimRollout, ExecNoiseMovesTheArmButRecordsThePolicysAction) {
   double most = 0;
   for (int t = 1; t < 40; ++t) most = std::max(most, std::abs(double(a.obs[t].state[1] - clean.obs[t].state[1])));
   EXPECT_GT(most, 0.005);  // y is pushed around by the noise; the policy never moves in y
+}
+
+// The clamped noise moves a large command less than itself on average; the symmetric one keeps its mean.
+TEST(SimRollout, SymmetricExecNoiseKeepsTheCommandsMean) {
+  rynn::Rng rng(5);
+  for (float a : {0.9f, -0.6f, 0.2f}) {
+    double clamped = 0, symmetric = 0;
+    const int n = 200000;
+    for (int i = 0; i < n; ++i) {
+      const float e = static_cast<float>(0.5 * rng.normal());
+      clamped += noisy_command(a, e, false);
+      const float s = noisy_command(a, e, true);
+      EXPECT_LE(std::abs(s), 1.0f);
+      symmetric += s;
+    }
+    EXPECT_NEAR(symmetric / n, a, 0.003) << a;
+    if (std::abs(a) > 0.5f) EXPECT_LT(std::abs(clamped / n), std::abs(a) - 0.05) << a;  // 0.9 -> ~0.74
+  }
+  EXPECT_EQ(noisy_command(1.0f, 0.4f, true), 1.0f);  // a saturated command runs clean
+  EXPECT_EQ(noisy_command(-1.0f, -0.4f, true), -1.0f);
+  EXPECT_EQ(noisy_command(0.5f, 0.8f, true), 1.0f);   // truncated at the room left
+  EXPECT_EQ(noisy_command(0.5f, 0.8f, false), 1.0f);
+  EXPECT_EQ(noisy_command(0.5f, -0.8f, true), 0.0f);  // symmetric: -0.5, not -0.8
+  EXPECT_FLOAT_EQ(noisy_command(0.5f, -0.8f, false), -0.3f);
+  // Through run_episode: a policy that saturates every position dim runs exactly as without noise.
+  auto env = Env::make("goal", 3, 0);
+  struct Saturated : Policy {
+    std::vector<float> act(const Observation&) override { return {1, -1, 1, 0, 0, 0, -1}; }
+  };
+  auto run = [&](double noise, bool sym) {
+    Saturated p;
+    RolloutOptions opt;
+    opt.exec_noise = noise;
+    opt.exec_noise_seed = 3;
+    opt.exec_noise_symmetric = sym;
+    return run_episode(*env, p, 0, opt).sim_states.back();
+  };
+  EXPECT_EQ(run(0.5, true), run(0, false));
+  EXPECT_NE(run(0.5, false), run(0, false));
 }
 
 TEST(SimRollout, ExpertStillSolvesWithExecNoise) {
