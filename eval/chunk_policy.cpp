@@ -36,11 +36,9 @@ std::vector<float> ChunkPolicy::act(const sim::Observation& obs) {
     ++t_;
     return queue_[queue_pos_++];
   }
-  // Temporal ensembling: add this step's chunk, average what covers t_.
-  auto c = predict_chunk(obs);
+  // Temporal ensembling: add this step's chunk (TemporalEnsemble::add checks it), average what covers t_.
+  ensemble_.add(t_, predict_chunk(obs));
   ++predictions_;
-  check_chunk(c);
-  ensemble_.add(t_, std::move(c));
   std::vector<float> out = ensemble_.action(t_);
   ++t_;
   return out;

@@ -3,7 +3,6 @@
 // for step t averages the predictions made for t by all chunks still covering t, chunk i (i = 0 the oldest)
 // weighted w_i = exp(-m * i), the weights normalised to sum 1 (ACT: m = 0.01, nearly uniform).
 // Used by eval::ChunkPolicy and by train::ModelPolicy (eval.ensemble).
-#include <cstddef>
 #include <vector>
 
 namespace rynn::sim {
@@ -17,7 +16,6 @@ class TemporalEnsemble {
   // The ensembled action for step t (D values): at least one chunk added must cover t. Chunks that end before
   // t are dropped.
   std::vector<float> action(int t);
-  size_t pending() const { return pending_.size(); }
 
  private:
   struct Chunk {
