@@ -132,6 +132,9 @@ void OptimConfig::visit(ConfigVisitor& v) {
   v.field("threads", threads, "threads (0: all cores)", at_least(0));
   v.field("seed", seed, "initialisation and data-order seed");
   v.field("init_from", init_from, "run directory to start from (its latest weights, text BPE and state/action bins)");
+  v.choice("init_bins", init_bins, {"inherit", "widen"},
+           "with init_from: keep its state/action bins (inherit) or widen each dimension to cover this run's training "
+           "data too (widen: tokens keep their values where the ranges agree)");
 }
 
 void EvalConfig::visit(ConfigVisitor& v) {

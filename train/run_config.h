@@ -116,6 +116,7 @@ struct OptimConfig {
   int64_t threads = 0;         // 0: all cores
   int64_t seed = 0;
   std::string init_from = "";  // another run directory: start from its latest weights and its tokenizers
+  std::string init_bins = "inherit";  // inherit | widen: init_from's state/action bins, or their union with this data's
   void visit(ConfigVisitor& v);
 };
 

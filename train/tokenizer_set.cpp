@@ -1,6 +1,8 @@
 #include "train/tokenizer_set.h"
 
 #include <filesystem>
+#include <iomanip>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "core/check.h"
@@ -35,29 +37,79 @@ void TokenizerSet::finish(const RunConfig& cfg) {
   wm_prompt = bpe.encode(tok::kWmPrompt);
 }
 
-TokenizerSet TokenizerSet::build(const RunConfig& cfg, const std::vector<data::Episode>& train_eps,
-                                 std::shared_ptr<const tok::ImageTokenizer> image) {
-  TokenizerSet t;
-  std::vector<std::string> corpus{tok::kWmPrompt};
+namespace {
+
+// The min/max statistics of every state and action of the episodes.
+struct EpisodeBinStats {
+  tok::BinStats state, action;
+};
+
+EpisodeBinStats episode_bin_stats(const std::vector<data::Episode>& eps) {
   std::vector<float> states, actions;
-  int sd = train_eps.at(0).state_dim, ad = train_eps.at(0).action_dim;
+  int sd = eps.at(0).state_dim, ad = eps.at(0).action_dim;
   int64_t frames = 0;
-  for (auto& e : train_eps) {
-    corpus.push_back(tok::vla_prompt(e.instruction));
+  for (auto& e : eps) {
     if (e.state_dim != sd || e.action_dim != ad)
       throw_error("episodes disagree on state/action dimensions (", sd, "/", ad, " vs ", e.state_dim, "/", e.action_dim, ")");
     states.insert(states.end(), e.state.begin(), e.state.end());
     actions.insert(actions.end(), e.actions.begin(), e.actions.end());
     frames += e.length;
   }
+  return {tok::compute_bin_stats(states.data(), frames, sd, {}, "state"),
+          tok::compute_bin_stats(actions.data(), frames, ad, {}, "action")};
+}
+
+std::string short_number(double x) {
+  std::ostringstream o;
+  o << std::setprecision(4) << x;
+  return o.str();
+}
+
+// `bins` widened to cover `data` too; one line per widened bound in `log`.
+std::unique_ptr<tok::BinTokenizer> widened(const tok::BinTokenizer& bins, const tok::BinStats& data,
+                                           std::vector<std::string>& log) {
+  tok::BinStats s = bins.stats();
+  if (data.dim() != s.dim())
+    throw_error("train.init_bins: widen: the data have ", data.dim(), " ", s.name, " dimensions, the bins of "
+                "train.init_from ", s.dim());
+  for (int d = 0; d < s.dim(); ++d) {
+    if (data.lo[d] < s.lo[d]) {
+      log.push_back(s.name + "[" + std::to_string(d) + "]: min " + short_number(s.lo[d]) + " -> " + short_number(data.lo[d]));
+      s.lo[d] = data.lo[d];
+    }
+    if (data.hi[d] > s.hi[d]) {
+      log.push_back(s.name + "[" + std::to_string(d) + "]: max " + short_number(s.hi[d]) + " -> " + short_number(data.hi[d]));
+      s.hi[d] = data.hi[d];
+    }
+  }
+  return std::make_unique<tok::BinTokenizer>(s, bins.n_bins(), "train.init_bins");
+}
+
+}  // namespace
+
+TokenizerSet TokenizerSet::build(const RunConfig& cfg, const std::vector<data::Episode>& train_eps,
+                                 std::shared_ptr<const tok::ImageTokenizer> image) {
+  TokenizerSet t;
+  std::vector<std::string> corpus{tok::kWmPrompt};
+  for (auto& e : train_eps) corpus.push_back(tok::vla_prompt(e.instruction));
+  EpisodeBinStats stats = episode_bin_stats(train_eps);
   tok::BpeTrainConfig bc;
   bc.vocab_size = (int32_t)cfg.sequence.text_vocab;
   t.bpe = tok::Bpe::train(corpus, bc);
-  t.state_bins = std::make_unique<tok::BinTokenizer>(tok::compute_bin_stats(states.data(), frames, sd, {}, "state"));
-  t.action_bins = std::make_unique<tok::BinTokenizer>(tok::compute_bin_stats(actions.data(), frames, ad, {}, "action"));
+  t.state_bins = std::make_unique<tok::BinTokenizer>(stats.state);
+  t.action_bins = std::make_unique<tok::BinTokenizer>(stats.action);
   t.image = std::move(image);
   t.finish(cfg);
   return t;
+}
+
+std::vector<std::string> TokenizerSet::widen_bins(const RunConfig& cfg, const std::vector<data::Episode>& train_eps) {
+  EpisodeBinStats stats = episode_bin_stats(train_eps);
+  std::vector<std::string> log;
+  state_bins = widened(*state_bins, stats.state, log);
+  action_bins = widened(*action_bins, stats.action, log);
+  finish(cfg);  // the sequence builder holds the bins by reference (the vocabulary's sizes are unchanged)
+  return log;
 }
 
 TokenizerSet TokenizerSet::load(const RunConfig& cfg, const std::string& dir, std::shared_ptr<const tok::ImageTokenizer> image) {

@@ -201,6 +201,13 @@ TrainResult run_training(const RunConfig& cfg, const TrainOptions& opt) {
   auto image = image_tokenizer_for(cfg, &train_eps);
   TokenizerSet tok = opt.resume || inherit ? TokenizerSet::load(cfg, tok_dir.string(), image)
                                            : TokenizerSet::build(cfg, train_eps, image);
+  if (inherit && cfg.train.init_bins == "widen") {
+    const std::vector<std::string> widened = tok.widen_bins(cfg, train_eps);
+    if (!opt.quiet && dist.is_root()) {
+      std::printf("train.init_bins: widen: %s\n", widened.empty() ? "the bins of train.init_from cover the data" : "");
+      for (auto& w : widened) std::printf("  %s\n", w.c_str());
+    }
+  }
   std::vector<data::TokenizedEpisode> tokenized;
   {
     Progress bar("encode frames", (int64_t)train_eps.size());

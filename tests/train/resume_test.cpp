@@ -300,6 +300,27 @@ TEST(TrainCli, InitFromAnotherRunKeepsItsTokenizers) {
   ASSERT_EQ(sh(bin() + " train " + src() + "/configs/tiny.yaml" + common() + other + " name=task2_fresh"), 0);
   EXPECT_NE(slurp(work() / "runs" / "task2_fresh" / "tokenizer" / "tokenizer.json"),
             slurp(src_run / "tokenizer" / "tokenizer.json"));
+  // train.init_bins=widen: the source's BPE and vocabulary, bins widened to the union of the source's range and
+  // task 2's own (the fresh run's), bound by bound.
+  ASSERT_EQ(sh(bin() + " train " + src() + "/configs/tiny.yaml" + common() + other + " name=from_straight_widen" +
+               " train.init_bins=widen train.init_from=" + src_run.string()),
+            0);
+  const fs::path wid = work() / "runs" / "from_straight_widen" / "tokenizer";
+  for (const char* f : {"tokenizer.json", "vocab.json"}) EXPECT_EQ(slurp(wid / f), slurp(src_run / "tokenizer" / f)) << f;
+  int moved = 0;
+  for (const char* f : {"state_bins.json", "action_bins.json"}) {
+    const auto a = nlohmann::json::parse(slurp(src_run / "tokenizer" / f));
+    const auto b = nlohmann::json::parse(slurp(work() / "runs" / "task2_fresh" / "tokenizer" / f));
+    const auto w = nlohmann::json::parse(slurp(wid / f));
+    ASSERT_EQ(w.at("min").size(), a.at("min").size()) << f;
+    for (size_t d = 0; d < a.at("min").size(); ++d) {
+      const double lo_a = a["min"][d], lo_b = b["min"][d], hi_a = a["max"][d], hi_b = b["max"][d];
+      EXPECT_FLOAT_EQ(w["min"][d].get<double>(), std::min(lo_a, lo_b)) << f << " min " << d;
+      EXPECT_FLOAT_EQ(w["max"][d].get<double>(), std::max(hi_a, hi_b)) << f << " max " << d;
+      moved += (lo_b < lo_a) + (hi_b > hi_a);
+    }
+  }
+  EXPECT_GT(moved, 0) << "task 2's data should reach past some bound of the source's bins";
   // Not a run directory: one clear error.
   rc = std::system((bin() + " train " + src() + "/configs/tiny.yaml" + common() + other + " name=from_nowhere" +
                     " train.init_from=" + (work() / "nowhere").string() + " 2> " + err).c_str());
