@@ -189,6 +189,8 @@ void RunConfig::validate(const std::string& where) const {
   if (model.head_d % model.head_heads != 0)
     throw_error(where, ": model.head_heads must divide model.head_d");
   if (model.head_state && !sequence.state) throw_error(where, ": model.head_state needs sequence.state: true");
+  if (train.init_bins == "widen" && train.init_from.empty())
+    throw_error(where, ": train.init_bins: widen widens the bins of train.init_from, which is not set");
   if (name.empty() || name.find('/') != std::string::npos) throw_error(where, ": name must be a non-empty file name");
 }
 

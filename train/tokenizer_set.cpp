@@ -61,7 +61,7 @@ EpisodeBinStats episode_bin_stats(const std::vector<data::Episode>& eps) {
 
 std::string short_number(double x) {
   std::ostringstream o;
-  o << std::setprecision(4) << x;
+  o << std::setprecision(7) << x;  // enough to tell apart bounds that move in the 6th digit (angles near pi)
   return o.str();
 }
 

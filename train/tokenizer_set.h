@@ -35,7 +35,7 @@ struct TokenizerSet {
   void save(const std::string& dir) const;
   // Widens the state and action bins to the union of their range and the training episodes' (min/max per
   // dimension), for a run started from another one's tokenizers on data that reach past them. Returns one line per
-  // widened dimension ("action[1]: max 0.747 -> 1"), empty when the bins already cover the data.
+  // widened dimension ("action[1]: max 0.7472925 -> 1"), empty when the bins already cover the data.
   std::vector<std::string> widen_bins(const RunConfig& cfg, const std::vector<data::Episode>& train_eps);
 
   // Every frame encoded by the image tokenizer, the prompt tokenized.

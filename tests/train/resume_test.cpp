@@ -321,6 +321,14 @@ TEST(TrainCli, InitFromAnotherRunKeepsItsTokenizers) {
     }
   }
   EXPECT_GT(moved, 0) << "task 2's data should reach past some bound of the source's bins";
+  // widen without a source: one clear error, before any work.
+  rc = std::system((bin() + " train " + src() + "/configs/tiny.yaml" + common() + other + " name=widen_alone" +
+                    " train.init_bins=widen 2> " + err).c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 1);
+  EXPECT_NE(slurp(err).find("train.init_bins: widen widens the bins of train.init_from, which is not set"),
+            std::string::npos)
+      << slurp(err);
+  EXPECT_FALSE(fs::exists(work() / "runs" / "widen_alone"));
   // Not a run directory: one clear error.
   rc = std::system((bin() + " train " + src() + "/configs/tiny.yaml" + common() + other + " name=from_nowhere" +
                     " train.init_from=" + (work() / "nowhere").string() + " 2> " + err).c_str());
