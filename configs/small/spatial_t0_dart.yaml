@@ -1,7 +1,7 @@
 # Table (1)'s Spatial row (chunk_t0-continuous_k5 of configs/sweeps/chunk_t0.yaml: task 0, 20 clean demos, K 5,
 # front + wrist, 2 frames, state, 2500 steps, one thread: 16 / 20) on 40 DART demos (the arm executes the
 # expert's position action plus Gaussian noise of std 0.5 while the expert's own action is recorded, as
-# object_regions_dart.yaml does for Object), 3000 steps.
+# object_regions_dart.yaml does for Object), the same 2500 steps.
 #   rynn train configs/small/spatial_t0_dart.yaml
 #   rynn eval runs/spatial_t0_dart --trials 20 --videos 1 --threads 1
 base: spatial_continuous.yaml
@@ -14,7 +14,7 @@ data:
 sequence:
   chunk: 5
 train:
-  steps: 3000
+  steps: 2500
   ckpt_every: 500
   threads: 1
 eval:
