@@ -1,0 +1,43 @@
+#!/usr/bin/env python3
+"""How settled is the expert when it closes the gripper? (a diagnostic for docs/RESULTS.md, not part of rynn)
+
+For every demo of each LIBERO-format HDF5 file given, finds the first step whose recorded gripper command
+closes (a[6] > 0.5) and takes the largest |x|, |y| or |z| position command of the `--window` steps before it
+(1.0 = 5 cm of correction). rynn's expert closes once its descent waypoint is reached within 6 mm and held,
+or when that waypoint's steps run out, so clean demos close after small commands; a large command right before
+the close means the arm was still being corrected when the gripper shut.
+
+Usage: scripts/close_moment.py FILE.hdf5 [...] [--window 3]
+Needs python3-h5py and python3-numpy (Debian); a test/analysis tool only.
+"""
+import argparse
+
+import h5py
+import numpy as np
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("files", nargs="+")
+    ap.add_argument("--window", type=int, default=3)
+    args = ap.parse_args()
+    for path in args.files:
+        with h5py.File(path, "r") as f:
+            before = []
+            for name in f["data"]:
+                a = f["data"][name]["actions"][:]  # (T, 7)
+                closes = np.where(a[:, 6] > 0.5)[0]
+                if len(closes) == 0 or closes[0] == 0:
+                    continue
+                i = closes[0]
+                before.append(np.abs(a[max(i - args.window, 0):i, :3]).max())
+        before = np.array(before)
+        if len(before) == 0:
+            print(f"{path}: no demo closes the gripper")
+            continue
+        print(f"{path}: {len(before)} demos, largest |xyz| command in the {args.window} steps before the first close: "
+              f"median {np.median(before):.3f}, above 0.12 (6 mm) in {(before > 0.12).sum()}")
+
+
+if __name__ == "__main__":
+    main()
