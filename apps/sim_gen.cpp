@@ -42,8 +42,8 @@ std::vector<int> parse_tasks(const std::string& s, int n, const std::string& sui
 RYNN_COMMAND(
     "sim gen", "generate scripted-expert demonstrations (LIBERO HDF5 or LeRobot)",
     "usage: rynn sim gen --suite S [--tasks 0,3] --demos N --out DIR [--format libero|lerobot] [--res 128] [--seed 0]\n"
-    "                    [--shared-layouts] [--exec-noise 0 [--exec-noise-symmetric]]\n"
-    "       rynn sim gen --suite S [--tasks 0,3] --dry-run [--inits 50] [--seed 0] [--exec-noise 0 [--exec-noise-symmetric]]\n\n"
+    "                    [--shared-layouts] [--exec-noise 0 [--exec-noise-symmetric] [--exec-noise-off-below F]]\n"
+    "       rynn sim gen --suite S [--tasks 0,3] --dry-run [--inits 50] [--seed 0] [--exec-noise 0 [--exec-noise-symmetric] [--exec-noise-off-below F]]\n\n"
     "Runs each task's scripted expert from fresh initial states (never the 50 evaluation states) until N\n"
     "episodes succeed (at most 2N+10 tries) and keeps only the successful ones.\n"
     "  --format libero   (default) DIR/<task_name>_demo.hdf5 per task, LIBERO layout (Panda suites only)\n"
@@ -55,12 +55,14 @@ RYNN_COMMAND(
     "                    clamped to [-1, 1] (which moves large commands less than recorded)\n"
     "  --exec-noise-symmetric  the noise truncated symmetrically about each command instead, so the executed\n"
     "                    command equals the recorded one on average (data.exec_noise_symmetric)\n"
+    "  --exec-noise-off-below C  no noise on steps whose largest position command is below C: within C x 5 cm\n"
+    "                    of each expert waypoint, so the grasp is reached and closed clean (data.exec_noise_off_below)\n"
     "  --dry-run         no rendering, no files: the expert's success over the first --inits evaluation states\n"
     "The same --seed gives the same files. Progress goes to stderr; a JSON summary with the expert's success\n"
     "rate per task to stdout.",
     [](const std::vector<std::string>& argv) -> int {
       using namespace rynn;
-      app::Args args("sim gen", argv, {"--suite", "--tasks", "--demos", "--out", "--format", "--res", "--seed", "--inits", "--exec-noise"},
+      app::Args args("sim gen", argv, {"--suite", "--tasks", "--demos", "--out", "--format", "--res", "--seed", "--inits", "--exec-noise", "--exec-noise-off-below"},
                      {"--dry-run", "--shared-layouts", "--exec-noise-symmetric"});
       const auto t0 = std::chrono::steady_clock::now();
       const std::string suite = args.require("--suite");
@@ -78,6 +80,9 @@ RYNN_COMMAND(
       const int inits = static_cast<int>(args.get_int("--inits", sim::kNumInitStates));
       const double exec_noise = args.get_double("--exec-noise", 0.0);
       if (!(exec_noise >= 0 && exec_noise <= 1)) throw_error("rynn sim gen: --exec-noise must be in 0..1, got ", exec_noise);
+      const double exec_noise_off_below = args.get_double("--exec-noise-off-below", 0.0);
+      if (!(exec_noise_off_below >= 0 && exec_noise_off_below <= 1))
+        throw_error("rynn sim gen: --exec-noise-off-below must be in 0..1, got ", exec_noise_off_below);
       if (dry && (inits < 1 || inits > sim::kNumInitStates))
         throw_error("rynn sim gen: --inits must be in 1..", sim::kNumInitStates);
       const std::string out = dry ? "" : args.require("--out");
@@ -105,6 +110,7 @@ RYNN_COMMAND(
             opt.record = false;
             opt.exec_noise = exec_noise;
             opt.exec_noise_symmetric = args.has("--exec-noise-symmetric");
+            opt.exec_noise_off_below = exec_noise_off_below;
             opt.exec_noise_seed = sim::demo_noise_seed(seed, id, k);
             ok += sim::run_episode(*env, *expert, k, opt).success;
             std::fprintf(stderr, "\r%s/%d %-40s success %d/%d (%d tried)   ", suite.c_str(), id, env->info().name.c_str(), ok,
@@ -126,6 +132,7 @@ RYNN_COMMAND(
         opt.shared_layouts = args.has("--shared-layouts");
         opt.exec_noise = exec_noise;
         opt.exec_noise_symmetric = args.has("--exec-noise-symmetric");
+        opt.exec_noise_off_below = exec_noise_off_below;
         for (const auto& r : train::generate_demos(out, opt)) {
           add_task(infos.at(r.task), (int)r.attempts, (int)r.successes);
           summary["tasks"].back()["file"] = r.file;

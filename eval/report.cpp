@@ -95,9 +95,12 @@ json success_json(const SuccessStats& s) {
 json progress_json(const sim::Progress& p) {
   json goals = json::array();
   for (const auto& g : p.goals) {
-    json jg = {{"target", g.target}, {"reach_m", finite_or_null(g.reach_m)}, {"met", g.met}};
+    auto step = [](int s) { return s < 0 ? json(nullptr) : json(s); };
+    json jg = {{"target", g.target}, {"reach_m", finite_or_null(g.reach_m)}, {"met", g.met},
+               {"reached_step", step(g.reached_step)}, {"met_step", step(g.met_step)}};
     if (g.pick) {
       jg["lift_m"] = g.lift_m;
+      jg["lifted_step"] = step(g.lifted_step);
       jg["close_m"] = finite_or_null(g.close_m);
       jg["close_offset"] = std::isfinite(g.close_m) ? json(g.close_offset) : json(nullptr);
     }

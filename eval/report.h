@@ -10,7 +10,7 @@
 // "total"}, "suites" {suite: {"success_rate" (mean of its tasks), "pooled" {...}, "tasks" [...],
 // "settings" {...}}}; each task also counts "reached", "lifted" and "wrong_first" trials, and each of its
 // "episodes" has a "progress" {"stage", "goals_met", "first_moved", "wrong_first", "distractor_moved", "goals" [{"target",
-// "reach_m", "lift_m", "close_m", "met"}]} (sim/progress.h); "wm" {"psnr", "ssim", "lpips_proxy", "fvd_proxy", ... , "vs_reference",
+// "reach_m", "lift_m", "close_m", "close_offset", "met", "reached_step", "lifted_step", "met_step"}]} (sim/progress.h); "wm" {"psnr", "ssim", "lpips_proxy", "fvd_proxy", ... , "vs_reference",
 // "reference_vs_truth"}, "meta" (whatever the caller passes: head, chunk size, checkpoint).
 #include <nlohmann/json.hpp>
 #include <optional>

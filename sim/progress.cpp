@@ -66,6 +66,7 @@ ProgressTracker::ProgressTracker(const Env& env) {
 }
 
 void ProgressTracker::update(const Env& env) {
+  ++step_;
   const auto grip = env.eef_pos();
   const auto& goals = env.def().goals;
   bool closing = false;  // the command switched to closing at this step
@@ -87,6 +88,9 @@ void ProgressTracker::update(const Env& env) {
     }
     if (gp.pick) gp.lift_m = std::max(gp.lift_m, env.body_pos(g.obj)[2] - env.start_pos(g.obj)[2]);
     gp.met = goal_met(env, g);
+    if (gp.reached_step < 0 && d < kReachedM) gp.reached_step = step_;
+    if (gp.lifted_step < 0 && gp.pick && gp.lift_m > kLiftedM) gp.lifted_step = step_;
+    if (gp.met_step < 0 && gp.met) gp.met_step = step_;
   }
   if (p_.distractor_moved.empty()) p_.distractor_moved = env.moved_distractor();
   if (p_.first_moved.empty()) {

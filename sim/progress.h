@@ -33,6 +33,10 @@ struct GoalProgress {
   // close_m): which way the grasp missed (a descent that stopped high, a reach short in depth). Zeros when
   // close_m is infinite.
   std::array<double, 3> close_offset{0, 0, 0};
+  // When it got there: the first step (policy actions taken, 0 before the first) at which the grip site came
+  // within kReachedM of target, target was lifted kLiftedM (pick goals), and the goal held; -1: never. Tells a
+  // Long trial that ran out of time after its first item from one that stalled early.
+  int reached_step = -1, lifted_step = -1, met_step = -1;
 };
 
 struct Progress {
@@ -61,6 +65,7 @@ class ProgressTracker {
  private:
   std::vector<std::string> movable_;
   Progress p_;
+  int step_ = -1;           // updates seen - 1: the policy actions taken before this state
   int grip_actuator_ = -1;  // the Panda's left finger actuator (SO100: none, no grasp distances)
   bool closing_ = false;    // the last command closed the gripper
 };

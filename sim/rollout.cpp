@@ -13,6 +13,13 @@ float noisy_command(float a, float n, bool symmetric) {
   return std::clamp(a + std::clamp(n, -room, room), -1.0f, 1.0f);
 }
 
+bool exec_noise_applies(const std::vector<float>& a, double off_below) {
+  if (off_below <= 0) return true;
+  float m = 0;
+  for (size_t k = 0; k < 3 && k < a.size(); ++k) m = std::max(m, std::abs(a[k]));
+  return m >= off_below;
+}
+
 EpisodeRecord run_episode(Env& env, Policy& policy, int init_index, const RolloutOptions& opt) {
   EpisodeRecord r;
   r.init_index = init_index;
@@ -35,9 +42,13 @@ EpisodeRecord run_episode(Env& env, Policy& policy, int init_index, const Rollou
     }
     ++r.length;
     std::vector<float> executed = a;
-    if (opt.exec_noise > 0 && panda)
-      for (int k = 0; k < 3; ++k)
-        executed[k] = noisy_command(executed[k], static_cast<float>(opt.exec_noise * noise.normal()), opt.exec_noise_symmetric);
+    if (opt.exec_noise > 0 && panda) {
+      const bool on = exec_noise_applies(a, opt.exec_noise_off_below);  // the stream advances either way
+      for (int k = 0; k < 3; ++k) {
+        const float n = static_cast<float>(opt.exec_noise * noise.normal());
+        if (on) executed[k] = noisy_command(executed[k], n, opt.exec_noise_symmetric);
+      }
+    }
     obs = env.step(executed);
     if (env.diverged()) break;
     if (env.success()) {

@@ -33,9 +33,18 @@ struct RolloutOptions {
   // true: executed = a + clamp(noise, -(1 - |a|), 1 - |a|): the noise truncated symmetrically about a, so the
   // executed command is a on average and in [-1, 1] (a saturated command runs clean).
   bool exec_noise_symmetric = false;
+  // > 0: no noise on a step whose largest position command |a_k| (k < 3) is below this. rynn's expert commands
+  // (target - pos) / 5 cm, so the noise stops within off_below x 5 cm of each waypoint (along every axis): the
+  // demos still show the expert correcting from where the noise pushed it, but it arrives at the grasp point,
+  // and closes the gripper there, as in clean demos (with full noise its ee moves 3.1 mm a step in the 3 steps
+  // before the close, clean 1.3; docs/RESULTS.md). 0: noise on every step.
+  double exec_noise_off_below = 0.0;
 };
 // One executed position command: a plus the noise sample n, as RolloutOptions::exec_noise_symmetric says.
 float noisy_command(float a, float n, bool symmetric);
+// Whether the noise applies to the action a (its first 3 dims the position command): off_below <= 0, or
+// max_k<3 |a_k| >= off_below.
+bool exec_noise_applies(const std::vector<float>& a, double off_below);
 
 // The k-th demonstration start for a seed: an index for Env::reset_demo (fresh layouts, never one of the 50
 // evaluation states). The same seed gives the same starts; seeds below 1000 give disjoint ones. Shared by

@@ -20,6 +20,7 @@ struct DemoGenOptions {
   bool shared_layouts = false;    // demo k of every task starts from the same layout (Env::share_demo_layouts)
   double exec_noise = 0.0;        // DART noise on the executed actions, not the recorded ones (sim::RolloutOptions)
   bool exec_noise_symmetric = false;  // the noise truncated symmetrically about the command (sim::RolloutOptions)
+  double exec_noise_off_below = 0.0;  // no noise on steps whose position command is below this (sim::RolloutOptions)
 };
 struct DemoGenTaskResult {
   int64_t task = 0;

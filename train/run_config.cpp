@@ -22,6 +22,11 @@ void DataConfig::visit(ConfigVisitor& v) {
           "when generating with exec_noise: truncate the noise symmetrically about each command, so the executed "
           "command is the recorded one on average (false, as before 2026-12-24: clamp(a + noise) to [-1, 1], which "
           "makes large commands move less than recorded)");
+  v.field("exec_noise_off_below", exec_noise_off_below,
+          "when generating with exec_noise: no noise on steps whose largest position command is below this (within "
+          "this x 5 cm of each waypoint of the expert), so the expert reaches the grasp point, and closes there, "
+          "clean; 0: noise on every step",
+          non_negative());
   v.field("image_size", image_size, "frames are resized to this square size", at_least(8));
   v.section("crop", "front camera: the part of each frame kept before the resize, as fractions of the upright frame "
             "(the same box in training, evaluation and the tokenizer; the wrist view is not cropped)",

@@ -21,6 +21,7 @@ struct DataConfig {
   bool shared_layouts = false; // when generating: demo k of every task starts from the same layout
   double exec_noise = 0.0;     // when generating: DART noise std on the executed (not recorded) position actions
   bool exec_noise_symmetric = false;  // the noise truncated symmetrically about the command (no clamp bias)
+  double exec_noise_off_below = 0.0;  // no noise on steps whose largest position command is below this (0: every step)
   int64_t image_size = 64;     // frames are resized to image_size x image_size for the tokenizer and model
   data::CropBox crop;          // front camera: this box (fractions of the upright frame) before the resize; whole by default
   double val_fraction = 0.1;   // held-out episodes (seeded split, saved to the run)

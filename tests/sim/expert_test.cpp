@@ -292,6 +292,34 @@ TEST(SimRollout, SymmetricExecNoiseKeepsTheCommandsMean) {
   EXPECT_NE(run(0.5, false), run(0, false));
 }
 
+// exec_noise_off_below: no noise where the largest position command is below it, full noise elsewhere.
+TEST(SimRollout, ExecNoiseStopsBelowTheOffCommand) {
+  EXPECT_TRUE(exec_noise_applies({0.1f, 0, 0, 0, 0, 0, 1}, 0.0));      // 0: noise on every step
+  EXPECT_TRUE(exec_noise_applies({0.1f, -0.4f, 0, 0, 0, 0, 1}, 0.4));  // the largest position dim counts
+  EXPECT_FALSE(exec_noise_applies({0.1f, -0.39f, 0.2f, 0, 0, 0, 1}, 0.4));
+  EXPECT_FALSE(exec_noise_applies({0, 0, 0, 1, 1, 1, 1}, 0.4));  // rotation and gripper dims do not count
+  // Through run_episode: a policy that commands no position runs exactly as without noise, and one that commands
+  // a large one gets the full noise (the same episode as without the option).
+  auto env = Env::make("goal", 3, 0);
+  struct Still : Policy {
+    std::vector<float> a;
+    std::vector<float> act(const Observation&) override { return a; }
+  };
+  auto run = [&](std::vector<float> a, double noise, double off) {
+    Still p;
+    p.a = a;
+    RolloutOptions opt;
+    opt.exec_noise = noise;
+    opt.exec_noise_seed = 3;
+    opt.exec_noise_off_below = off;
+    return run_episode(*env, p, 0, opt).sim_states.back();
+  };
+  const std::vector<float> still{0, 0, 0, 0.2f, 0, 0, -1}, moving{0.5f, 0, 0, 0, 0, 0, -1};
+  EXPECT_EQ(run(still, 0.5, 0.4), run(still, 0, 0));
+  EXPECT_NE(run(still, 0.5, 0), run(still, 0, 0));
+  EXPECT_EQ(run(moving, 0.5, 0.4), run(moving, 0.5, 0));
+}
+
 TEST(SimRollout, ExpertStillSolvesWithExecNoise) {
   auto env = Env::make("goal", 2, 0);
   int solved = 0;

@@ -46,6 +46,11 @@ TEST(SimProgress, ExpertPickAndPlaceIsDoneAndMovesItsObjectFirst) {
     EXPECT_LT(p.goals[0].close_m, 0.02) << obj;  // the expert closes with the object between its fingers
     EXPECT_EQ(p.first_moved, obj);
     EXPECT_FALSE(p.wrong_first());
+    // Reached, then lifted, then placed, in that order, and each within the run.
+    EXPECT_GE(p.goals[0].reached_step, 1) << obj;  // the home pose is away from the object
+    EXPECT_GT(p.goals[0].lifted_step, p.goals[0].reached_step) << obj;
+    EXPECT_GT(p.goals[0].met_step, p.goals[0].lifted_step) << obj;
+    EXPECT_LE(p.goals[0].met_step, Env::make("goal", task, 0)->info().max_steps) << obj;
   }
 }
 
@@ -71,6 +76,9 @@ TEST(SimProgress, DoingNothingReachesNothing) {
   EXPECT_GT(p.goals[0].reach_m, kReachedM);  // the home pose is well away from the bowl
   EXPECT_LT(p.goals[0].lift_m, 0.005);
   EXPECT_TRUE(std::isinf(p.goals[0].close_m));  // the gripper was never told to close
+  EXPECT_EQ(p.goals[0].reached_step, -1);
+  EXPECT_EQ(p.goals[0].lifted_step, -1);
+  EXPECT_EQ(p.goals[0].met_step, -1);
   EXPECT_TRUE(p.first_moved.empty());
   EXPECT_FALSE(p.wrong_first());
 }
