@@ -5,7 +5,8 @@ For every demo of each LIBERO-format HDF5 file given, finds the first step whose
 closes (a[6] > 0.5) and takes the largest |x|, |y| or |z| position command of the `--window` steps before it
 (1.0 = 5 cm of correction). rynn's expert closes once its descent waypoint is reached within 6 mm and held,
 or when that waypoint's steps run out, so clean demos close after small commands; a large command right before
-the close means the arm was still being corrected when the gripper shut.
+the close means the arm was still being corrected when the gripper shut. Also prints how fast the ee moved over
+those steps (obs/ee_pos, mm a step): clean demos close nearly at rest.
 
 Usage: scripts/close_moment.py FILE.hdf5 [...] [--window 3]
 Needs python3-h5py and python3-numpy (Debian); a test/analysis tool only.
@@ -23,21 +24,24 @@ def main():
     args = ap.parse_args()
     for path in args.files:
         with h5py.File(path, "r") as f:
-            before = []
+            before, speed = [], []
             for name in f["data"]:
                 a = f["data"][name]["actions"][:]  # (T, 7)
+                pos = f["data"][name]["obs"]["ee_pos"][:]  # (T, 3), m
                 closes = np.where(a[:, 6] > 0.5)[0]
                 if len(closes) == 0 or closes[0] == 0:
                     continue
                 i = closes[0]
-                before.append(np.abs(a[max(i - args.window, 0):i, :3]).max())
+                j = max(i - args.window, 0)
+                before.append(np.abs(a[j:i, :3]).max())
+                speed.append(1000 * np.linalg.norm(pos[i] - pos[j]) / (i - j))
         before = np.array(before)
         if len(before) == 0:
             print(f"{path}: no demo closes the gripper")
             continue
         print(f"{path}: {len(before)} demos, largest |xyz| command in the {args.window} steps before the first close: "
-              f"median {np.median(before):.3f}, above 0.12 (6 mm) in {(before > 0.12).sum()}")
-
+              f"median {np.median(before):.3f}, above 0.12 (6 mm) in {(before > 0.12).sum()}; "
+              f"ee speed over them: median {np.median(speed):.2f} mm a step")
 
 if __name__ == "__main__":
     main()
