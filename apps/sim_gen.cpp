@@ -42,8 +42,8 @@ std::vector<int> parse_tasks(const std::string& s, int n, const std::string& sui
 RYNN_COMMAND(
     "sim gen", "generate scripted-expert demonstrations (LIBERO HDF5 or LeRobot)",
     "usage: rynn sim gen --suite S [--tasks 0,3] --demos N --out DIR [--format libero|lerobot] [--res 128] [--seed 0]\n"
-    "                    [--shared-layouts] [--exec-noise 0 [--exec-noise-symmetric] [--exec-noise-off-below F]]\n"
-    "       rynn sim gen --suite S [--tasks 0,3] --dry-run [--inits 50] [--seed 0] [--exec-noise 0 [--exec-noise-symmetric] [--exec-noise-off-below F]]\n\n"
+    "                    [--shared-layouts] [--exec-noise 0 [--exec-noise-symmetric] [--exec-noise-off-below C]]\n"
+    "       rynn sim gen --suite S [--tasks 0,3] --dry-run [--inits 50] [--seed 0] [--exec-noise 0 [--exec-noise-symmetric] [--exec-noise-off-below C]]\n\n"
     "Runs each task's scripted expert from fresh initial states (never the 50 evaluation states) until N\n"
     "episodes succeed (at most 2N+10 tries) and keeps only the successful ones.\n"
     "  --format libero   (default) DIR/<task_name>_demo.hdf5 per task, LIBERO layout (Panda suites only)\n"

@@ -43,5 +43,6 @@ def main():
               f"median {np.median(before):.3f}, above 0.12 (6 mm) in {(before > 0.12).sum()}; "
               f"ee speed over them: median {np.median(speed):.2f} mm a step")
 
+
 if __name__ == "__main__":
     main()

@@ -37,7 +37,8 @@ struct RolloutOptions {
   // (target - pos) / 5 cm, so the noise stops within off_below x 5 cm of each waypoint (along every axis): the
   // demos still show the expert correcting from where the noise pushed it, but it arrives at the grasp point,
   // and closes the gripper there, as in clean demos (with full noise its ee moves 3.1 mm a step in the 3 steps
-  // before the close, clean 1.3; docs/RESULTS.md). 0: noise on every step.
+  // before the close, clean 1.3). Measured at 0.3 on Spatial task 0: 4 / 20 against 10 / 20 with noise on every
+  // step, the grasps further off (docs/RESULTS.md): the corrections near the grasp matter more. 0: every step.
   double exec_noise_off_below = 0.0;
 };
 // One executed position command: a plus the noise sample n, as RolloutOptions::exec_noise_symmetric says.

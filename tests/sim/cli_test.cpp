@@ -100,6 +100,13 @@ TEST(SimCli, GenDryRunReportsExpertSuccess) {
   r = run("sim gen --suite goal --tasks 0,x --dry-run");
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("--tasks"), std::string::npos) << r.err;
+  // The DART options: out-of-range values are one clear error; in range, the expert still solves.
+  r = run("sim gen --suite goal --tasks 0 --dry-run --inits 2 --exec-noise 0.5 --exec-noise-off-below 1.5");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("--exec-noise-off-below must be in 0..1, got 1.5"), std::string::npos) << r.err;
+  r = run("sim gen --suite goal --tasks 0 --dry-run --inits 2 --exec-noise 0.5 --exec-noise-off-below 0.3");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["tasks"][0]["tried"], 2);
 }
 
 TEST(SimCli, GenLiberoIsReproducible) {
