@@ -78,11 +78,14 @@ RYNN_COMMAND(
       const long demos = dry ? 0 : args.get_int("--demos", -1);
       if (!dry && demos <= 0) throw_error("rynn sim gen: --demos N (N >= 1) is required");
       const int inits = static_cast<int>(args.get_int("--inits", sim::kNumInitStates));
-      const double exec_noise = args.get_double("--exec-noise", 0.0);
-      if (!(exec_noise >= 0 && exec_noise <= 1)) throw_error("rynn sim gen: --exec-noise must be in 0..1, got ", exec_noise);
-      const double exec_noise_off_below = args.get_double("--exec-noise-off-below", 0.0);
-      if (!(exec_noise_off_below >= 0 && exec_noise_off_below <= 1))
-        throw_error("rynn sim gen: --exec-noise-off-below must be in 0..1, got ", exec_noise_off_below);
+      sim::ExecNoise exec_noise;
+      exec_noise.std = args.get_double("--exec-noise", 0.0);
+      if (!(exec_noise.std >= 0 && exec_noise.std <= 1))
+        throw_error("rynn sim gen: --exec-noise must be in 0..1, got ", exec_noise.std);
+      exec_noise.symmetric = args.has("--exec-noise-symmetric");
+      exec_noise.off_below = args.get_double("--exec-noise-off-below", 0.0);
+      if (!(exec_noise.off_below >= 0 && exec_noise.off_below <= 1))
+        throw_error("rynn sim gen: --exec-noise-off-below must be in 0..1, got ", exec_noise.off_below);
       if (dry && (inits < 1 || inits > sim::kNumInitStates))
         throw_error("rynn sim gen: --inits must be in 1..", sim::kNumInitStates);
       const std::string out = dry ? "" : args.require("--out");
@@ -109,8 +112,6 @@ RYNN_COMMAND(
             sim::RolloutOptions opt;
             opt.record = false;
             opt.exec_noise = exec_noise;
-            opt.exec_noise_symmetric = args.has("--exec-noise-symmetric");
-            opt.exec_noise_off_below = exec_noise_off_below;
             opt.exec_noise_seed = sim::demo_noise_seed(seed, id, k);
             ok += sim::run_episode(*env, *expert, k, opt).success;
             std::fprintf(stderr, "\r%s/%d %-40s success %d/%d (%d tried)   ", suite.c_str(), id, env->info().name.c_str(), ok,
@@ -131,8 +132,6 @@ RYNN_COMMAND(
         opt.format = format;
         opt.shared_layouts = args.has("--shared-layouts");
         opt.exec_noise = exec_noise;
-        opt.exec_noise_symmetric = args.has("--exec-noise-symmetric");
-        opt.exec_noise_off_below = exec_noise_off_below;
         for (const auto& r : train::generate_demos(out, opt)) {
           add_task(infos.at(r.task), (int)r.attempts, (int)r.successes);
           summary["tasks"].back()["file"] = r.file;

@@ -17,6 +17,7 @@ using nlohmann::json;
 namespace {
 
 json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+json step_or_null(int s) { return s < 0 ? json(nullptr) : json(s); }  // a step, or never (-1)
 
 std::string pct(double v) {
   char b[32];
@@ -95,12 +96,11 @@ json success_json(const SuccessStats& s) {
 json progress_json(const sim::Progress& p) {
   json goals = json::array();
   for (const auto& g : p.goals) {
-    auto step = [](int s) { return s < 0 ? json(nullptr) : json(s); };
     json jg = {{"target", g.target}, {"reach_m", finite_or_null(g.reach_m)}, {"met", g.met},
-               {"reached_step", step(g.reached_step)}, {"met_step", step(g.met_step)}};
+               {"reached_step", step_or_null(g.reached_step)}, {"met_step", step_or_null(g.met_step)}};
     if (g.pick) {
       jg["lift_m"] = g.lift_m;
-      jg["lifted_step"] = step(g.lifted_step);
+      jg["lifted_step"] = step_or_null(g.lifted_step);
       jg["close_m"] = finite_or_null(g.close_m);
       jg["close_offset"] = std::isfinite(g.close_m) ? json(g.close_offset) : json(nullptr);
     }

@@ -42,11 +42,12 @@ EpisodeRecord run_episode(Env& env, Policy& policy, int init_index, const Rollou
     }
     ++r.length;
     std::vector<float> executed = a;
-    if (opt.exec_noise > 0 && panda) {
-      const bool on = exec_noise_applies(a, opt.exec_noise_off_below);  // the stream advances either way
+    const ExecNoise& en = opt.exec_noise;
+    if (en.std > 0 && panda) {
+      const bool on = exec_noise_applies(a, en.off_below);  // the stream advances either way
       for (int k = 0; k < 3; ++k) {
-        const float n = static_cast<float>(opt.exec_noise * noise.normal());
-        if (on) executed[k] = noisy_command(executed[k], n, opt.exec_noise_symmetric);
+        const float n = static_cast<float>(en.std * noise.normal());
+        if (on) executed[k] = noisy_command(executed[k], n, en.symmetric);
       }
     }
     obs = env.step(executed);

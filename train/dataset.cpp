@@ -73,8 +73,6 @@ std::vector<DemoGenTaskResult> generate_demos(const std::string& out_dir, const 
       sim::RolloutOptions ro;
       ro.demo_init = true;
       ro.exec_noise = opt.exec_noise;
-      ro.exec_noise_symmetric = opt.exec_noise_symmetric;
-      ro.exec_noise_off_below = opt.exec_noise_off_below;
       ro.exec_noise_seed = sim::demo_noise_seed(opt.seed, id, k);
       sim::EpisodeRecord r = sim::run_episode(*env, *expert, sim::demo_init_index(opt.seed, k), ro);
       ++res.attempts;
@@ -126,8 +124,6 @@ void ensure_dataset(const DataConfig& cfg, const std::string& where) {
   opt.seed = (uint64_t)cfg.split_seed;
   opt.shared_layouts = cfg.shared_layouts;
   opt.exec_noise = cfg.exec_noise;
-  opt.exec_noise_symmetric = cfg.exec_noise_symmetric;
-  opt.exec_noise_off_below = cfg.exec_noise_off_below;
   // LIBERO files hold the Panda's 8-D state (ee_pos, ee_ori, gripper); an SO100 suite (6 joints) is written as
   // a LeRobot dataset, as LeRobot records that arm.
   const auto& tasks = sim::suite_tasks(cfg.generate_suite);

@@ -18,9 +18,7 @@ struct DemoGenOptions {
   std::string format = "libero";  // libero | lerobot
   bool quiet = false;
   bool shared_layouts = false;    // demo k of every task starts from the same layout (Env::share_demo_layouts)
-  double exec_noise = 0.0;        // DART noise on the executed actions, not the recorded ones (sim::RolloutOptions)
-  bool exec_noise_symmetric = false;  // the noise truncated symmetrically about the command (sim::RolloutOptions)
-  double exec_noise_off_below = 0.0;  // no noise on steps whose position command is below this (sim::RolloutOptions)
+  sim::ExecNoise exec_noise;      // DART noise on the executed actions, not the recorded ones (none by default)
 };
 struct DemoGenTaskResult {
   int64_t task = 0;

@@ -14,15 +14,15 @@ void DataConfig::visit(ConfigVisitor& v) {
   v.field("shared_layouts", shared_layouts,
           "when generating: demo k of every task starts from the same layout (tasks of one scene then differ only by "
           "their instruction at the first step)");
-  v.field("exec_noise", exec_noise,
+  v.field("exec_noise", exec_noise.std,
           "when generating: std of Gaussian noise on the executed position actions, not the recorded ones (DART: "
           "demos that show the expert correcting); 0: none",
           non_negative());
-  v.field("exec_noise_symmetric", exec_noise_symmetric,
+  v.field("exec_noise_symmetric", exec_noise.symmetric,
           "when generating with exec_noise: truncate the noise symmetrically about each command, so the executed "
           "command is the recorded one on average (false, as before 2026-12-24: clamp(a + noise) to [-1, 1], which "
           "makes large commands move less than recorded)");
-  v.field("exec_noise_off_below", exec_noise_off_below,
+  v.field("exec_noise_off_below", exec_noise.off_below,
           "when generating with exec_noise: no noise on steps whose largest position command is below this (within "
           "this x 5 cm of each waypoint of the expert), so the expert reaches the grasp point, and closes there, "
           "clean; 0: noise on every step",

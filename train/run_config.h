@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "data/image.h"
+#include "sim/rollout.h"
 #include "train/config_io.h"
 
 namespace rynn::train {
@@ -19,9 +20,9 @@ struct DataConfig {
   int64_t demos = 10;          // demos per task when generating
   int64_t render_res = 128;    // sim render size when generating
   bool shared_layouts = false; // when generating: demo k of every task starts from the same layout
-  double exec_noise = 0.0;     // when generating: DART noise std on the executed (not recorded) position actions
-  bool exec_noise_symmetric = false;  // the noise truncated symmetrically about the command (no clamp bias)
-  double exec_noise_off_below = 0.0;  // no noise on steps whose largest position command is below this (0: every step)
+  // When generating: DART noise on the executed (not recorded) position actions; the keys exec_noise (std),
+  // exec_noise_symmetric and exec_noise_off_below (none by default).
+  sim::ExecNoise exec_noise;
   int64_t image_size = 64;     // frames are resized to image_size x image_size for the tokenizer and model
   data::CropBox crop;          // front camera: this box (fractions of the upright frame) before the resize; whole by default
   double val_fraction = 0.1;   // held-out episodes (seeded split, saved to the run)

@@ -238,7 +238,7 @@ TEST(SimRollout, ExecNoiseMovesTheArmButRecordsThePolicysAction) {
   auto run = [&](double noise, uint64_t seed) {
     ConstantPolicy p;
     RolloutOptions opt;
-    opt.exec_noise = noise;
+    opt.exec_noise.std = noise;
     opt.exec_noise_seed = seed;
     return run_episode(*env, p, 0, opt);
   };
@@ -267,7 +267,9 @@ TEST(SimRollout, SymmetricExecNoiseKeepsTheCommandsMean) {
       symmetric += s;
     }
     EXPECT_NEAR(symmetric / n, a, 0.003) << a;
-    if (std::abs(a) > 0.5f) EXPECT_LT(std::abs(clamped / n), std::abs(a) - 0.05) << a;  // 0.9 -> ~0.74
+    if (std::abs(a) > 0.5f) {
+      EXPECT_LT(std::abs(clamped / n), std::abs(a) - 0.05) << a;  // 0.9 -> ~0.74
+    }
   }
   EXPECT_EQ(noisy_command(1.0f, 0.4f, true), 1.0f);  // a saturated command runs clean
   EXPECT_EQ(noisy_command(-1.0f, -0.4f, true), -1.0f);
@@ -283,9 +285,9 @@ TEST(SimRollout, SymmetricExecNoiseKeepsTheCommandsMean) {
   auto run = [&](double noise, bool sym) {
     Saturated p;
     RolloutOptions opt;
-    opt.exec_noise = noise;
+    opt.exec_noise.std = noise;
     opt.exec_noise_seed = 3;
-    opt.exec_noise_symmetric = sym;
+    opt.exec_noise.symmetric = sym;
     return run_episode(*env, p, 0, opt).sim_states.back();
   };
   EXPECT_EQ(run(0.5, true), run(0, false));
@@ -309,9 +311,9 @@ TEST(SimRollout, ExecNoiseStopsBelowTheOffCommand) {
     Still p;
     p.a = a;
     RolloutOptions opt;
-    opt.exec_noise = noise;
+    opt.exec_noise.std = noise;
     opt.exec_noise_seed = 3;
-    opt.exec_noise_off_below = off;
+    opt.exec_noise.off_below = off;
     return run_episode(*env, p, 0, opt).sim_states.back();
   };
   const std::vector<float> still{0, 0, 0, 0.2f, 0, 0, -1}, moving{0.5f, 0, 0, 0, 0, 0, -1};
@@ -327,7 +329,7 @@ TEST(SimRollout, ExpertStillSolvesWithExecNoise) {
     auto expert = make_expert(*env, 11 + init);
     RolloutOptions opt;
     opt.record = false;
-    opt.exec_noise = 0.5;
+    opt.exec_noise.std = 0.5;
     opt.exec_noise_seed = 100 + init;
     solved += run_episode(*env, *expert, init, opt).success;
   }
