@@ -48,6 +48,10 @@ SequenceBuilder::SequenceBuilder(const Vocab& vocab, const SequenceConfig& cfg, 
   if (cfg.state && state_bins->n_bins() != vocab.range(RangeKind::kStateBin).size())
     throw_error("sequence: state bins (", state_bins->n_bins(), ") != vocab state_bins (",
                 vocab.range(RangeKind::kStateBin).size(), ")");
+  if (!cfg.state_drop.empty() && !cfg.state) throw_error("sequence: state_drop is set but the state block is off");
+  for (int32_t d : cfg.state_drop)
+    if (d < 0 || d >= state_bins->dim())
+      throw_error("sequence: state_drop dim ", d, " is outside the state's 0..", state_bins->dim() - 1);
 }
 
 int32_t SequenceBuilder::image_block_size(int32_t rows, int32_t cols) const {
@@ -129,8 +133,11 @@ Sample SequenceBuilder::build_vla(const VlaInput& in) const {
     if (in.state.size() != size_t(state_bins_->dim()))
       throw_error("VLA sample: state has ", in.state.size(), " values, the state statistics have ",
                   state_bins_->dim());
-    std::vector<int32_t> bins = state_bins_->encode(in.state.data());
-    s.state = state_bins_->normalised(in.state.data());
+    // (S) the state, its state_drop dims replaced by their range's midpoint: the same token whatever they were.
+    std::vector<float> state = in.state;
+    for (int32_t d : cfg_.state_drop) state[d] = float(state_bins_->unnormalise(0.0, d));
+    std::vector<int32_t> bins = state_bins_->encode(state.data());
+    s.state = state_bins_->normalised(state.data());
     w.begin();
     w.push(vocab_.special(Special::kStateStart), LossKind::kNone);
     for (int32_t b : bins) w.push(vocab_.state_bin(b), LossKind::kNone);

@@ -70,6 +70,7 @@ struct Sample {
 struct SequenceConfig {
   bool wrist = true;               // wrist camera images after each front image
   bool state = true;               // state block after the text (VLA only)
+  std::vector<int32_t> state_drop{};  // state dims held at their range's midpoint (normalised 0): not seen
   int32_t history = 2;             // M: frames per VLA sample (fewer given at the start of an episode)
   int32_t chunk = 5;               // K: action blocks per VLA sample
   bool row_breaks = true;          // row_break after each row of codes

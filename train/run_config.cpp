@@ -68,6 +68,9 @@ void VqConfig::visit(ConfigVisitor& v) {
 void SequenceCfg::visit(ConfigVisitor& v) {
   v.field("wrist", wrist, "wrist camera images in the samples");
   v.field("state", state, "proprioceptive state block in VLA samples");
+  v.field("state_drop", state_drop,
+          "state dims held at their range's midpoint, so the model does not see them (Panda: 0-2 eef pos, 3-5 "
+          "axis-angle, 6-7 gripper fingers; [6, 7]: the arm's pose without the gripper's)");
   v.field("history", history, "M: frames per VLA sample", at_least(1));
   v.field("chunk", chunk, "K: actions per chunk", at_least(1));
   v.field("row_breaks", row_breaks, "row-break token after each row of image codes");
@@ -194,6 +197,10 @@ void RunConfig::validate(const std::string& where) const {
   if (model.head_d % model.head_heads != 0)
     throw_error(where, ": model.head_heads must divide model.head_d");
   if (model.head_state && !sequence.state) throw_error(where, ": model.head_state needs sequence.state: true");
+  if (!sequence.state_drop.empty() && !sequence.state)
+    throw_error(where, ": sequence.state_drop needs sequence.state: true");
+  for (int64_t d : sequence.state_drop)
+    if (d < 0) throw_error(where, ": sequence.state_drop: dim ", d, " < 0");
   if (train.init_bins == "widen" && train.init_from.empty())
     throw_error(where, ": train.init_bins: widen widens the bins of train.init_from, which is not set");
   if (name.empty() || name.find('/') != std::string::npos) throw_error(where, ": name must be a non-empty file name");

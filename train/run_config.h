@@ -58,6 +58,7 @@ struct VqConfig {
 struct SequenceCfg {
   bool wrist = true;
   bool state = true;
+  std::vector<int64_t> state_drop;  // state dims the model does not see (held at their midpoint)
   int64_t history = 2;  // M frames
   int64_t chunk = 5;    // K actions
   bool row_breaks = true;

@@ -18,6 +18,7 @@ tok::SequenceConfig sequence_config(const RunConfig& cfg) {
   tok::SequenceConfig s;
   s.wrist = cfg.sequence.wrist;
   s.state = cfg.sequence.state;
+  s.state_drop.assign(cfg.sequence.state_drop.begin(), cfg.sequence.state_drop.end());
   s.history = (int32_t)cfg.sequence.history;
   s.chunk = (int32_t)cfg.sequence.chunk;
   s.row_breaks = cfg.sequence.row_breaks;

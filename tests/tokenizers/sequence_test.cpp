@@ -145,6 +145,37 @@ TEST(Sequence, Switches) {
   }
 }
 
+// sequence.state_drop: the dropped dims read as their range's midpoint (bin 127 of [0, 2]) whatever they hold,
+// the others as before; the normalised state for the head says 0 there.
+TEST(Sequence, StateDropHidesDims) {
+  Fixture fx;
+  SequenceBuilder b(fx.vocab, {.state_drop = {6, 7}, .history = 2, .chunk = 2}, &fx.state, fx.action);
+  auto in = vla_input(2);
+  in.state[6] = 0.1f;
+  in.state[7] = 1.9f;
+  Sample s = b.build_vla(in);
+  // state block: SS at 4, the 8 bins at 5..12, SE at 13
+  EXPECT_EQ(std::vector<int32_t>(s.ids.begin() + 4, s.ids.begin() + 14),
+            (std::vector<int32_t>{SS, S0 + 0, S0 + 127, S0 + 254, S0 + 127, S0 + 127, S0 + 127, S0 + 127, S0 + 127, SE}));
+  EXPECT_NEAR(s.state[6], 0.0, 1e-6);
+  EXPECT_NEAR(s.state[7], 0.0, 1e-6);
+  EXPECT_NEAR(s.state[2], 1.0, 1e-6);
+  in.state[6] = 2.0f;  // another gripper: the same sequence
+  in.state[7] = 0.0f;
+  EXPECT_EQ(b.build_vla(in).ids, s.ids);
+  in.state[0] = 2.0f;  // a kept dim still counts
+  EXPECT_NE(b.build_vla(in).ids, s.ids);
+  // without state_drop the gripper dims show
+  SequenceBuilder plain(fx.vocab, {.history = 2, .chunk = 2}, &fx.state, fx.action);
+  EXPECT_NE(plain.build_vla(vla_input(2)).ids[5 + 7], S0 + 127);
+  EXPECT_NE(expect_error([&] { SequenceBuilder(fx.vocab, {.state_drop = {8}}, &fx.state, fx.action); })
+                .find("state_drop dim 8 is outside the state's 0..7"),
+            std::string::npos);
+  EXPECT_NE(expect_error([&] { SequenceBuilder(fx.vocab, {.state = false, .state_drop = {6}}, nullptr, fx.action); })
+                .find("state block is off"),
+            std::string::npos);
+}
+
 TEST(Sequence, WorldModelLayoutByHand) {
   Fixture fx;
   SequenceBuilder b(fx.vocab, {}, &fx.state, fx.action);

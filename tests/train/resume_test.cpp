@@ -514,6 +514,37 @@ TEST(TrainCli, HeadStateRunTrainsAndActs) {
   EXPECT_NE(err.find("model.head_state needs sequence.state"), std::string::npos) << err;
 }
 
+// sequence.state_drop: state dims held at their midpoint (tokenizers/sequence_test.cpp checks the tokens). The
+// list reaches the run's config.yaml and the sequence builder of training and of rynn eval; a dim past the
+// state (8 on the Panda) and a drop without the state block are one clear error each.
+TEST(TrainCli, StateDropRunTrainsAndActs) {
+  ASSERT_TRUE(fs::exists(work() / "runs" / "straight" / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
+  const std::string cfg = src() + "/configs/tiny.yaml";
+  ASSERT_EQ(sh(bin() + " train " + cfg + common() + " name=state_drop 'sequence.state_drop=[6,7]' train.steps=4 train.ckpt_every=4"), 0);
+  fs::path run = work() / "runs" / "state_drop";
+  std::ifstream saved(run / "config.yaml");
+  std::string yaml((std::istreambuf_iterator<char>(saved)), {});
+  EXPECT_NE(yaml.find("state_drop: [6, 7]"), std::string::npos) << yaml;
+  fs::path out = work() / "eval_state_drop";
+  ASSERT_EQ(sh(bin() + " eval " + run.string() + " --policy-only --tasks 0 --trials 1 --videos 0 --threads 1 --open-loop 1 --out " +
+               out.string()),
+            0);
+  EXPECT_GT(nlohmann::json::parse(std::ifstream(out / "report.json")).at("open_loop_l1").get<double>(), 0.0);
+
+  auto fails_with = [&](const std::string& args, const std::string& name, const std::string& want) {
+    std::string err_file = (work() / ("err_" + name + ".txt")).string();
+    int rc = std::system((bin() + " train " + cfg + common() + " name=" + name + " " + args + " 2> " + err_file).c_str());
+    EXPECT_NE(rc, 0) << args;
+    std::ifstream in(err_file);
+    std::string err((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_NE(err.find(want), std::string::npos) << err;
+    EXPECT_FALSE(fs::exists(work() / "runs" / name / "checkpoints")) << args;
+  };
+  fails_with("'sequence.state_drop=[8]' train.steps=4", "state_drop_past", "state_drop dim 8 is outside the state's 0..7");
+  fails_with("'sequence.state_drop=[6]' sequence.state=false train.steps=4", "state_drop_nostate",
+             "sequence.state_drop needs sequence.state: true");
+}
+
 // model.head_text: the Action Transformer's queries get the pooled instruction. A run trains with it, its
 // checkpoint holds action_head.text_proj, rynn eval acts with it (a head with the text path that gets no pooled
 // text is an error), and `rynn model info` counts d_model * head_d + head_d = (64 + 1) * 32 more parameters.
