@@ -522,8 +522,7 @@ TEST(TrainCli, StateDropRunTrainsAndActs) {
   const std::string cfg = src() + "/configs/tiny.yaml";
   ASSERT_EQ(sh(bin() + " train " + cfg + common() + " name=state_drop 'sequence.state_drop=[6,7]' train.steps=4 train.ckpt_every=4"), 0);
   fs::path run = work() / "runs" / "state_drop";
-  std::ifstream saved(run / "config.yaml");
-  std::string yaml((std::istreambuf_iterator<char>(saved)), {});
+  const std::string yaml = slurp(run / "config.yaml");
   EXPECT_NE(yaml.find("state_drop: [6, 7]"), std::string::npos) << yaml;
   fs::path out = work() / "eval_state_drop";
   ASSERT_EQ(sh(bin() + " eval " + run.string() + " --policy-only --tasks 0 --trials 1 --videos 0 --threads 1 --open-loop 1 --out " +
@@ -532,11 +531,10 @@ TEST(TrainCli, StateDropRunTrainsAndActs) {
   EXPECT_GT(nlohmann::json::parse(std::ifstream(out / "report.json")).at("open_loop_l1").get<double>(), 0.0);
 
   auto fails_with = [&](const std::string& args, const std::string& name, const std::string& want) {
-    std::string err_file = (work() / ("err_" + name + ".txt")).string();
-    int rc = std::system((bin() + " train " + cfg + common() + " name=" + name + " " + args + " 2> " + err_file).c_str());
+    const fs::path err_file = work() / ("err_" + name + ".txt");
+    int rc = std::system((bin() + " train " + cfg + common() + " name=" + name + " " + args + " 2> " + err_file.string()).c_str());
     EXPECT_NE(rc, 0) << args;
-    std::ifstream in(err_file);
-    std::string err((std::istreambuf_iterator<char>(in)), {});
+    const std::string err = slurp(err_file);
     EXPECT_NE(err.find(want), std::string::npos) << err;
     EXPECT_FALSE(fs::exists(work() / "runs" / name / "checkpoints")) << args;
   };
