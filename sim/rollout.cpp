@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/check.h"
 #include "core/rng.h"
 
 namespace rynn::sim {
@@ -24,6 +25,7 @@ EpisodeRecord run_episode(Env& env, Policy& policy, int init_index, const Rollou
   EpisodeRecord r;
   r.init_index = init_index;
   policy.reset();
+  if (opt.driver) opt.driver->reset();
   Observation obs = opt.demo_init ? env.reset_demo(init_index) : env.reset(init_index);
   r.init_state = env.sim_state();
   const bool panda = env.info().action_dim == 7;
@@ -32,19 +34,29 @@ EpisodeRecord run_episode(Env& env, Policy& policy, int init_index, const Rollou
     obs = env.step(wait);
   }
   const int limit = env.info().max_steps;
-  Rng noise(opt.exec_noise_seed);
+  Rng noise(opt.exec_noise_seed), mix(opt.driver_seed);
   for (int t = 0; t < limit; ++t) {
     std::vector<float> a = policy.act(obs);
+    std::vector<float> executed = a;
+    if (opt.driver) {
+      std::vector<float> d = opt.driver->act(obs);
+      if (d.size() != a.size())
+        throw_error("run_episode: the driver's action has ", d.size(), " dims, the expert's ", a.size());
+      const bool expert_step = mix.uniform(0, 1) < opt.expert_share;  // drawn every step: one stream per seed
+      if (!expert_step) {
+        executed = std::move(d);
+        ++r.driven_steps;
+      }
+    }
     if (opt.record) {
       r.obs.push_back(obs);
       r.actions.push_back(a);
       r.sim_states.push_back(env.sim_state());
     }
     ++r.length;
-    std::vector<float> executed = a;
     const ExecNoise& en = opt.exec_noise;
     if (en.std > 0 && panda) {
-      const bool on = exec_noise_applies(a, en.off_below);  // the stream advances either way
+      const bool on = exec_noise_applies(executed, en.off_below);  // the stream advances either way
       for (int k = 0; k < 3; ++k) {
         const float n = static_cast<float>(en.std * noise.normal());
         if (on) executed[k] = noisy_command(executed[k], n, en.symmetric);

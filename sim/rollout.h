@@ -11,6 +11,7 @@ struct EpisodeRecord {
   int init_index = 0;
   bool success = false, diverged = false;
   int length = 0;                              // recorded steps T
+  int driven_steps = 0;                        // of those, steps that ran RolloutOptions::driver's action
   std::vector<Observation> obs;                // T observations, obs[t] is seen before actions[t]
   std::vector<std::vector<float>> actions;     // T actions
   std::vector<std::vector<double>> sim_states; // T flattened sim states (Env::sim_state) before actions[t]
@@ -45,6 +46,14 @@ struct RolloutOptions {
   bool demo_init = false;    // start from Env::reset_demo(init_index) instead of evaluation state init_index
   ExecNoise exec_noise;      // DART noise on the executed actions (none by default)
   uint64_t exec_noise_seed = 0;  // this episode's noise stream (demo_noise_seed)
+  // DAgger (Ross et al. 2011): when set, `driver` (a learned policy) chooses what is executed while `policy`
+  // (the expert) still labels every step: the recorded action is the expert's for the observation the driver
+  // brought about. Both act() at every step, so each keeps its own state (the expert's waypoints, the driver's
+  // chunk queue). A step executes the expert's action instead with probability expert_share (the mixing of
+  // DAgger's first iterations; 1: the expert's own episode, 0: the driver alone), drawn from driver_seed.
+  Policy* driver = nullptr;
+  double expert_share = 0.0;
+  uint64_t driver_seed = 0;
 };
 // One executed position command: a plus the noise sample n, as ExecNoise::symmetric says.
 float noisy_command(float a, float n, bool symmetric);
@@ -68,7 +77,8 @@ inline uint64_t demo_noise_seed(uint64_t seed, int64_t id, int k) {
   return demo_expert_seed(seed, id, k) ^ 0x9E3779B97F4A7C15ULL;
 }
 
-// Resets env to init_index and runs policy until success, divergence or max_steps (+ wait_steps).
+// Resets env to init_index and runs policy until success, divergence or max_steps (+ wait_steps). With
+// opt.driver, the driver's actions (mixed with the policy's) run and the policy's are recorded (DAgger).
 EpisodeRecord run_episode(Env& env, Policy& policy, int init_index, const RolloutOptions& opt = {});
 
 }  // namespace rynn::sim

@@ -16,9 +16,7 @@ namespace rynn::train {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-data::Episode to_episode(const sim::EpisodeRecord& r, const std::string& instruction) {
+data::Episode episode_from_record(const sim::EpisodeRecord& r, const std::string& instruction) {
   data::Episode e;
   e.instruction = instruction;
   e.length = r.length;
@@ -41,8 +39,6 @@ data::Episode to_episode(const sim::EpisodeRecord& r, const std::string& instruc
   }
   return e;
 }
-
-}  // namespace
 
 std::vector<DemoGenTaskResult> generate_demos(const std::string& out_dir, const DemoGenOptions& opt) {
   auto all = sim::tasks(opt.suite);  // rynn::Error for an unknown suite
@@ -79,7 +75,7 @@ std::vector<DemoGenTaskResult> generate_demos(const std::string& out_dir, const 
       if (!r.success) continue;
       ++res.successes;
       res.frames += r.length;
-      eps.push_back(to_episode(r, res.instruction));
+      eps.push_back(episode_from_record(r, res.instruction));
       if (!opt.quiet) bar.update(++done, res.name);
     }
     if (opt.format == "libero") {

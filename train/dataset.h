@@ -25,6 +25,8 @@ struct DemoGenTaskResult {
   std::string name, instruction, file;
   int64_t attempts = 0, successes = 0, frames = 0;
 };
+// A recorded sim episode as a dataset episode (the instruction given; images as rendered).
+data::Episode episode_from_record(const sim::EpisodeRecord& r, const std::string& instruction);
 // Runs the suite's scripted expert from fresh demo layouts (sim::demo_init_index; never the 50 evaluation
 // states) until `demos` successful episodes per task (at most sim::demo_attempt_budget attempts), and writes one
 // LIBERO file per task (<task_name>_demo.hdf5; none for a task without a success) or one LeRobot dataset (an

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/check.h"
 #include "core/rng.h"
 #include "sim/env.h"
 #include "sim/goals.h"
@@ -334,4 +335,71 @@ TEST(SimRollout, ExpertStillSolvesWithExecNoise) {
     solved += run_episode(*env, *expert, init, opt).success;
   }
   EXPECT_GE(solved, 2);
+}
+
+// DAgger: the driver's actions run, the expert's are recorded. share 1 is the expert's own episode; share 0 with a
+// driver that commands no motion leaves the arm where it started while the expert keeps asking it to move.
+TEST(SimRollout, DaggerRecordsTheExpertWhileTheDriverActs) {
+  auto env = Env::make("spatial", 0, 0);
+  struct Still : Policy {
+    int calls = 0;
+    std::vector<float> act(const Observation&) override {
+      ++calls;
+      return {0, 0, 0, 0, 0, 0, -1};
+    }
+  };
+  auto plain_expert = make_expert(*env, 5);
+  const EpisodeRecord plain = run_episode(*env, *plain_expert, 2);
+  ASSERT_TRUE(plain.success);
+  auto dagger = [&](double share, uint64_t seed, Still* driver) {
+    auto expert = make_expert(*env, 5);
+    RolloutOptions opt;
+    opt.driver = driver;
+    opt.expert_share = share;
+    opt.driver_seed = seed;
+    return run_episode(*env, *expert, 2, opt);
+  };
+  Still d1;
+  const EpisodeRecord all_expert = dagger(1.0, 9, &d1);
+  EXPECT_EQ(all_expert.actions, plain.actions);
+  EXPECT_EQ(all_expert.sim_states, plain.sim_states);
+  EXPECT_EQ(d1.calls, plain.length);  // the driver acts at every step even when its action is not run
+  EXPECT_EQ(all_expert.driven_steps, 0);
+
+  Still d0;
+  const EpisodeRecord driven = dagger(0.0, 9, &d0);
+  EXPECT_FALSE(driven.success);
+  ASSERT_GT(driven.length, 40);
+  EXPECT_EQ(driven.driven_steps, driven.length);
+  double moved = 0, asked = 0;
+  for (int t = 1; t < driven.length; ++t)
+    for (int k = 0; k < 3; ++k) moved = std::max(moved, double(std::abs(driven.obs[t].state[k] - driven.obs[0].state[k])));
+  for (int t = 0; t < driven.length; ++t)
+    for (int k = 0; k < 3; ++k) asked = std::max(asked, double(std::abs(driven.actions[t][k])));
+  EXPECT_LT(moved, 0.005);  // m: the arm held still
+  EXPECT_GT(asked, 0.9);    // while the recorded (expert) commands go toward its first waypoint
+  // The first step's label is the plain expert's: the same expert, seed and observation.
+  EXPECT_EQ(driven.actions[0], plain.actions[0]);
+
+  // Half and half: a third episode, neither of the two; the same driver seed repeats it, another does not.
+  Still a, b, c;
+  const EpisodeRecord h1 = dagger(0.5, 9, &a), h2 = dagger(0.5, 9, &b), h3 = dagger(0.5, 10, &c);
+  EXPECT_EQ(h1.sim_states, h2.sim_states);
+  EXPECT_NE(h1.sim_states, h3.sim_states);
+  EXPECT_NE(h1.sim_states, plain.sim_states);
+  EXPECT_GT(h1.driven_steps, 0.35 * h1.length);
+  EXPECT_LT(h1.driven_steps, 0.65 * h1.length);
+  double moved_half = 0;
+  for (int k = 0; k < 3; ++k) moved_half = std::max(moved_half, double(std::abs(h1.obs.back().state[k] - h1.obs[0].state[k])));
+  EXPECT_GT(moved_half, 0.02);  // the expert's steps still move the arm
+
+  // A driver with the wrong action size is an error, not a silent mix.
+  struct Short : Policy {
+    std::vector<float> act(const Observation&) override { return {0, 0, 0}; }
+  };
+  Short s;
+  auto expert = make_expert(*env, 5);
+  RolloutOptions opt;
+  opt.driver = &s;
+  EXPECT_THROW(run_episode(*env, *expert, 2, opt), rynn::Error);
 }

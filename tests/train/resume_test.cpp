@@ -17,6 +17,8 @@
 #include <thread>
 #include <algorithm>
 
+#include "data/libero.h"
+
 namespace fs = std::filesystem;
 
 static std::string bin() { return std::getenv("RYNN_BIN") ? std::getenv("RYNN_BIN") : "rynn"; }
@@ -592,4 +594,88 @@ TEST(TrainCli, DiscreteCausalRunDecodesAsItWasTrained) {
   EXPECT_EQ(nlohmann::json::parse(std::ifstream(out / "report.json")).at("meta").at("action_decode"), "parallel");
   EXPECT_NE(sh(bin() + " eval " + (work() / "runs" / "discrete_mask_false").string() + " --decode sideways --out " + out.string()), 0);
   EXPECT_NE(sh(bin() + " eval " + (work() / "runs" / "straight").string() + " --decode causal --out " + out.string()), 0);  // continuous
+}
+
+// rynn dagger: with --expert-share 1 its episodes are the expert's own demos from the same layouts and seeds (the
+// arrays of `rynn sim gen --seed 1`, value for value); with 0 the tiny run's policy drives every step from the same
+// first state while the labels stay the expert's; the aggregate (with --base) trains. Bad options fail before
+// anything is written, and an existing --out is left as it was.
+TEST(TrainCli, DaggerLabelsThePolicysStatesWithTheExpert) {
+  ASSERT_TRUE(fs::exists(work() / "runs" / "straight" / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
+  const std::string run = (work() / "runs" / "straight").string();
+  const fs::path expert_dir = work() / "dagger_expert", policy_dir = work() / "dagger_policy", gen_dir = work() / "gen_seed1";
+  ASSERT_EQ(sh(bin() + " dagger " + run + " --out " + expert_dir.string() + " --episodes 2 --tasks 0 --expert-share 1 --seed 1 --base " +
+               (work() / "data").string()),
+            0);
+  ASSERT_EQ(sh(bin() + " sim gen --suite spatial --tasks 0 --demos 2 --res 64 --seed 1 --out " + gen_dir.string()), 0);
+  auto only = [](const fs::path& dir, const std::string& suffix) {
+    std::vector<fs::path> v;
+    for (const auto& e : fs::directory_iterator(dir)) {
+      const std::string n = e.path().filename().string();
+      if (n.size() > suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0) v.push_back(e.path());
+    }
+    return v;
+  };
+  const auto dagger_files = only(expert_dir, "_dagger.hdf5"), gen_files = only(gen_dir, "_demo.hdf5");
+  ASSERT_EQ(dagger_files.size(), 1u);
+  ASSERT_EQ(gen_files.size(), 1u);
+  EXPECT_EQ(only(expert_dir, "_demo.hdf5").size(), only(work() / "data", "_demo.hdf5").size());  // --base linked in
+  const auto by_expert = rynn::data::read_libero(dagger_files[0].string()), gen = rynn::data::read_libero(gen_files[0].string());
+  ASSERT_EQ(by_expert.size(), 2u);
+  ASSERT_EQ(gen.size(), 2u);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(by_expert[i].actions, gen[i].actions) << i;
+    EXPECT_EQ(by_expert[i].state, gen[i].state) << i;
+    EXPECT_EQ(by_expert[i].front, gen[i].front) << i;
+    EXPECT_EQ(by_expert[i].instruction, gen[i].instruction);
+  }
+
+  const fs::path summary = work() / "dagger_policy.json";
+  ASSERT_EQ(std::system((bin() + " dagger " + run + " --out " + policy_dir.string() +
+                         " --episodes 1 --tasks 0 --expert-share 0 --seed 1 --keep-failed > " + summary.string() + " 2> /dev/null")
+                            .c_str()),
+            0);
+  const auto j = nlohmann::json::parse(slurp(summary));
+  EXPECT_EQ(j.at("tasks").at(0).at("policy_step_share").get<double>(), 1.0);
+  EXPECT_EQ(j.at("tasks").at(0).at("written").get<int>(), 1);
+  const auto driven = rynn::data::read_libero(only(policy_dir, "_dagger.hdf5").at(0).string());
+  ASSERT_EQ(driven.size(), 1u);
+  const auto& d = driven[0];
+  ASSERT_GT(d.length, 1);
+  EXPECT_EQ(std::vector<float>(d.state.begin(), d.state.begin() + 8), std::vector<float>(gen[0].state.begin(), gen[0].state.begin() + 8));
+  const int64_t n = std::min(d.length, gen[0].length);
+  EXPECT_NE(std::vector<float>(d.state.begin(), d.state.begin() + 8 * n), std::vector<float>(gen[0].state.begin(), gen[0].state.begin() + 8 * n));
+  EXPECT_EQ(std::vector<float>(d.actions.begin(), d.actions.begin() + 7), std::vector<float>(gen[0].actions.begin(), gen[0].actions.begin() + 7));
+  for (int64_t t = 0; t < d.length; ++t) {  // the expert's commands: in [-1, 1], the gripper one of its levels
+    const float g = d.actions[t * 7 + 6];
+    EXPECT_TRUE(g == -1.0f || g == 0.0f || g == 1.0f) << t << " " << g;
+    for (int k = 0; k < 6; ++k) EXPECT_LE(std::abs(d.actions[t * 7 + k]), 1.0f);
+  }
+
+  // The aggregate trains from the driving run's weights (and its image tokenizer).
+  ASSERT_EQ(sh(bin() + " train " + src() + "/configs/tiny.yaml" + common() + " data.path=" + expert_dir.string() +
+               " vq.dir=" + (work() / "tokenizer_data_32").string() + " name=dagger_ft train.init_from=" + run +
+               " train.steps=2 train.ckpt_every=2"),
+            0);
+  EXPECT_EQ(metrics(work() / "runs" / "dagger_ft").size(), 2u);
+
+  auto fails_with = [&](const std::string& args, const std::string& name, const std::string& want) {
+    const fs::path err_file = work() / ("err_" + name + ".txt");
+    int rc = std::system((bin() + " dagger " + run + " " + args + " > /dev/null 2> " + err_file.string()).c_str());
+    EXPECT_NE(rc, 0) << args;
+    const std::string err = slurp(err_file);
+    EXPECT_NE(err.find(want), std::string::npos) << err;
+  };
+  const auto before = fs::last_write_time(dagger_files[0]);
+  fails_with("--out " + expert_dir.string() + " --episodes 1", "dagger_exists", "exists; DAgger data go to a new directory");
+  EXPECT_EQ(fs::last_write_time(dagger_files[0]), before);
+  EXPECT_EQ(rynn::data::read_libero(dagger_files[0].string()).size(), 2u);
+  const fs::path fresh = work() / "dagger_never";
+  fails_with("--out " + fresh.string() + " --expert-share 2", "dagger_share", "--expert-share must be in 0..1, got 2");
+  fails_with("--out " + fresh.string() + " --base " + (work() / "no_such").string(), "dagger_base", "no_such: no such file or directory");
+  fails_with("--out " + fresh.string() + " --tasks 70", "dagger_task", "suite spatial has tasks 0..");
+  // Nothing to keep (the tiny policy alone succeeds nowhere, failures not kept): an error, no directory.
+  fails_with("--out " + fresh.string() + " --episodes 1 --tasks 0 --expert-share 0", "dagger_none", "no episode to keep");
+  EXPECT_FALSE(fs::exists(fresh));
+  EXPECT_FALSE(fs::exists(fresh.string() + ".partial"));
 }

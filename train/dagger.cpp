@@ -1,0 +1,111 @@
+#include "train/dagger.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "core/check.h"
+#include "core/progress.h"
+#include "core/threading.h"
+#include "data/libero.h"
+#include "sim/env.h"
+#include "sim/expert.h"
+#include "sim/rollout.h"
+#include "train/dataset.h"
+#include "train/model_policy.h"
+
+namespace rynn::train {
+
+namespace fs = std::filesystem;
+
+std::vector<DaggerTaskResult> generate_dagger(const LoadedRun& run, const std::string& out_dir, const DaggerOptions& opt) {
+  const RunConfig& cfg = run.cfg;
+  const std::string& suite = cfg.data.generate_suite;
+  if (suite.empty())
+    throw_error("rynn dagger: ", run.dir, ": data.generate_suite is empty; DAgger needs the sim suite the run's demos came from");
+  const auto infos = sim::tasks(suite);
+  if (infos.empty() || infos[0].action_dim != 7)
+    throw_error("rynn dagger: suite ", suite, ": DAgger writes LIBERO files, which hold the Panda's state (7-D actions)");
+  std::vector<int64_t> ids = opt.tasks.empty() ? cfg.data.tasks : opt.tasks;
+  if (ids.empty())
+    for (const auto& t : infos) ids.push_back(t.id);
+  for (int64_t id : ids)
+    if (id < 0 || id >= (int64_t)infos.size())
+      throw_error("rynn dagger: --tasks: suite ", suite, " has tasks 0..", infos.size() - 1, ", got ", id);
+  if (opt.episodes < 1) throw_error("rynn dagger: --episodes must be >= 1, got ", opt.episodes);
+  if (!(opt.expert_share >= 0 && opt.expert_share <= 1))
+    throw_error("rynn dagger: --expert-share must be in 0..1, got ", opt.expert_share);
+  if (fs::exists(out_dir)) throw_error("rynn dagger: ", out_dir, ": exists; DAgger data go to a new directory");
+  std::vector<std::string> base_files;
+  if (!opt.base.empty()) {
+    if (!fs::exists(opt.base)) throw_error("rynn dagger: --base: ", opt.base, ": no such file or directory");
+    base_files = data::libero_files(opt.base);  // rynn::Error when it holds none
+  }
+
+  // The gripper commands the policy may give, as `rynn eval` takes them: those of the run's training demos.
+  std::vector<float> levels;
+  if (fs::exists(cfg.data.path)) levels = gripper_levels(load_episodes(cfg.data), run.train_episodes);
+  ModelPolicyOptions po;
+  po.gripper_levels = levels;
+  set_num_threads(opt.threads);
+
+  const std::string tmp = out_dir + ".partial";
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  for (const auto& f : base_files) {  // a hard link where the file system allows one (demo files run to GBs)
+    const fs::path to = fs::path(tmp) / fs::path(f).filename();
+    std::error_code ec;
+    fs::create_hard_link(f, to, ec);
+    if (ec) fs::copy_file(f, to);
+  }
+
+  std::vector<DaggerTaskResult> results;
+  Progress bar("dagger " + suite, (int64_t)ids.size() * opt.episodes);
+  int64_t done = 0;
+  for (int64_t id : ids) {
+    auto env = sim::Env::make(suite, (int)id, (int)cfg.data.render_res);
+    if (cfg.data.shared_layouts) env->share_demo_layouts();
+    DaggerTaskResult res;
+    res.task = id;
+    res.name = env->info().name;
+    const std::string& instruction = env->info().instruction;
+    std::vector<data::Episode> eps;
+    for (int k = 0; k < opt.episodes; ++k) {
+      auto expert = sim::make_expert(*env, sim::demo_expert_seed(opt.seed, id, k));
+      ModelPolicy learner(run, instruction, po);
+      sim::RolloutOptions ro;
+      ro.demo_init = true;
+      ro.driver = &learner;
+      ro.expert_share = opt.expert_share;
+      ro.driver_seed = sim::demo_noise_seed(opt.seed, id, k);
+      const sim::EpisodeRecord r = sim::run_episode(*env, *expert, sim::demo_init_index(opt.seed, k), ro);
+      ++res.tried;
+      res.succeeded += r.success;
+      res.steps += r.length;
+      res.driven_steps += r.driven_steps;
+      if (r.success || (opt.keep_failed && !r.diverged && r.length > 0)) {
+        eps.push_back(episode_from_record(r, instruction));
+        res.frames += r.length;
+      }
+      if (!opt.quiet) bar.update(++done, res.name + " kept " + std::to_string(eps.size()) + "/" + std::to_string(k + 1));
+    }
+    res.written = (int64_t)eps.size();
+    if (!eps.empty()) {
+      res.file = (fs::path(out_dir) / (res.name + "_dagger.hdf5")).string();
+      data::write_libero((fs::path(tmp) / (res.name + "_dagger.hdf5")).string(), eps,
+                         {"rynn_sim_" + suite, "rynn_" + suite + "_" + res.name, suite + "/" + res.name + ".bddl"});
+    }
+    results.push_back(res);
+  }
+  if (!opt.quiet) bar.finish();
+  int64_t tried = 0, written = 0;
+  for (const auto& r : results) tried += r.tried, written += r.written;
+  if (written == 0) {
+    fs::remove_all(tmp);
+    throw_error("rynn dagger: ", run.dir, ": no episode to keep: none of the ", tried,
+                " driven episodes succeeded (--keep-failed keeps them, or raise --expert-share); nothing written");
+  }
+  fs::rename(tmp, out_dir);
+  return results;
+}
+
+}  // namespace rynn::train
