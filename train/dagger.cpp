@@ -40,6 +40,12 @@ std::vector<DaggerTaskResult> generate_dagger(const LoadedRun& run, const std::s
     if (!fs::exists(opt.base)) throw_error("rynn dagger: --base: ", opt.base, ": no such file or directory");
     base_files = data::libero_files(opt.base);  // rynn::Error when it holds none
   }
+  // One file per task and seed, so the aggregate of an earlier iteration can be the next one's --base.
+  auto file_name = [&](const std::string& task) { return task + "_dagger" + std::to_string(opt.seed) + ".hdf5"; };
+  for (const auto& f : base_files)
+    for (int64_t id : ids)
+      if (fs::path(f).filename() == file_name(infos[id].name))
+        throw_error("rynn dagger: --base: ", f, " has the name this run would write (the same --seed); pass another --seed");
 
   // The gripper commands the policy may give, as `rynn eval` takes them: those of the run's training demos.
   std::vector<float> levels;
@@ -90,8 +96,8 @@ std::vector<DaggerTaskResult> generate_dagger(const LoadedRun& run, const std::s
     }
     res.written = (int64_t)eps.size();
     if (!eps.empty()) {
-      res.file = (fs::path(out_dir) / (res.name + "_dagger.hdf5")).string();
-      data::write_libero((fs::path(tmp) / (res.name + "_dagger.hdf5")).string(), eps,
+      res.file = (fs::path(out_dir) / file_name(res.name)).string();
+      data::write_libero((fs::path(tmp) / file_name(res.name)).string(), eps,
                          {"rynn_sim_" + suite, "rynn_" + suite + "_" + res.name, suite + "/" + res.name + ".bddl"});
     }
     results.push_back(res);

@@ -30,7 +30,7 @@ struct DaggerTaskResult {
   int64_t driven_steps = 0, steps = 0;  // steps that ran the policy's action, of all steps tried
 };
 
-// Writes <out_dir>/<task name>_dagger.hdf5 per task (LIBERO layout, the expert's actions; none for a task with
+// Writes <out_dir>/<task name>_dagger<seed>.hdf5 per task (LIBERO layout, the expert's actions; none for a task with
 // nothing to keep) and copies opt.base's files in beside them. out_dir must not exist: everything is written to
 // out_dir.partial and renamed at the end, so a failure leaves no half dataset. rynn::Error on bad options, and
 // when no task has an episode to keep (then nothing is written).

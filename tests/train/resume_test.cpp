@@ -616,7 +616,7 @@ TEST(TrainCli, DaggerLabelsThePolicysStatesWithTheExpert) {
     }
     return v;
   };
-  const auto dagger_files = only(expert_dir, "_dagger.hdf5"), gen_files = only(gen_dir, "_demo.hdf5");
+  const auto dagger_files = only(expert_dir, "_dagger1.hdf5"), gen_files = only(gen_dir, "_demo.hdf5");
   ASSERT_EQ(dagger_files.size(), 1u);
   ASSERT_EQ(gen_files.size(), 1u);
   EXPECT_EQ(only(expert_dir, "_demo.hdf5").size(), only(work() / "data", "_demo.hdf5").size());  // --base linked in
@@ -638,7 +638,7 @@ TEST(TrainCli, DaggerLabelsThePolicysStatesWithTheExpert) {
   const auto j = nlohmann::json::parse(slurp(summary));
   EXPECT_EQ(j.at("tasks").at(0).at("policy_step_share").get<double>(), 1.0);
   EXPECT_EQ(j.at("tasks").at(0).at("written").get<int>(), 1);
-  const auto driven = rynn::data::read_libero(only(policy_dir, "_dagger.hdf5").at(0).string());
+  const auto driven = rynn::data::read_libero(only(policy_dir, "_dagger1.hdf5").at(0).string());
   ASSERT_EQ(driven.size(), 1u);
   const auto& d = driven[0];
   ASSERT_GT(d.length, 1);
@@ -674,6 +674,8 @@ TEST(TrainCli, DaggerLabelsThePolicysStatesWithTheExpert) {
   fails_with("--out " + fresh.string() + " --expert-share 2", "dagger_share", "--expert-share must be in 0..1, got 2");
   fails_with("--out " + fresh.string() + " --base " + (work() / "no_such").string(), "dagger_base", "no_such: no such file or directory");
   fails_with("--out " + fresh.string() + " --tasks 70", "dagger_task", "suite spatial has tasks 0..");
+  fails_with("--out " + fresh.string() + " --tasks 0 --base " + expert_dir.string(), "dagger_same_seed",
+             "has the name this run would write (the same --seed)");
   // Nothing to keep (the tiny policy alone succeeds nowhere, failures not kept): an error, no directory.
   fails_with("--out " + fresh.string() + " --episodes 1 --tasks 0 --expert-share 0", "dagger_none", "no episode to keep");
   EXPECT_FALSE(fs::exists(fresh));
