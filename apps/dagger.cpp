@@ -3,10 +3,33 @@
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "apps/command.h"
 #include "core/check.h"
 #include "train/dagger.h"
+
+namespace {
+
+std::vector<int64_t> parse_ids(const std::string& s) {
+  std::vector<int64_t> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    size_t used = 0;
+    long v = -1;
+    try {
+      v = std::stol(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (item.empty() || used != item.size()) rynn::throw_error("rynn dagger: --tasks: '", item, "' is not a task id");
+    out.push_back(v);
+  }
+  return out;
+}
+
+}  // namespace
 
 RYNN_COMMAND(
     "dagger", "DAgger data: a trained run's policy drives the sim, the scripted expert labels each step",
@@ -41,7 +64,7 @@ RYNN_COMMAND(
       const long seed = a.get_int("--seed", (long)opt.seed);
       if (seed < 0) throw_error("rynn dagger: --seed must be >= 0, got ", seed);
       opt.seed = (uint64_t)seed;
-      for (long id : a.get_int_list("--tasks")) opt.tasks.push_back(id);
+      if (a.has("--tasks")) opt.tasks = parse_ids(a.get("--tasks", ""));
       opt.base = a.get("--base", "");
       opt.keep_failed = a.has("--keep-failed");
       opt.threads = (int)a.get_int("--threads", 1);

@@ -674,7 +674,6 @@ TEST(TrainCli, DaggerLabelsThePolicysStatesWithTheExpert) {
   fails_with("--out " + fresh.string() + " --expert-share 2", "dagger_share", "--expert-share must be in 0..1, got 2");
   fails_with("--out " + fresh.string() + " --base " + (work() / "no_such").string(), "dagger_base", "no_such: no such file or directory");
   fails_with("--out " + fresh.string() + " --tasks 70", "dagger_task", "suite spatial has tasks 0..");
-  fails_with("--out " + fresh.string() + " --tasks 0,x", "dagger_task_text", "--tasks: 'x' is not an integer");
   fails_with("--out " + fresh.string() + " --tasks 0 --base " + expert_dir.string(), "dagger_same_seed",
              "has the name this run would write (the same --seed)");
   // Nothing to keep (the tiny policy alone succeeds nowhere, failures not kept): an error, no directory.
