@@ -1,6 +1,7 @@
 #include "apps/command.h"
 
 #include <algorithm>
+#include <sstream>
 
 #include "core/check.h"
 
@@ -71,6 +72,27 @@ long Args::get_int(const std::string& f, long def) const {
   } catch (const std::exception&) {
     throw_error("rynn ", cmd_, ": ", f, " expects an integer, got '", it->second, "'");
   }
+}
+
+std::vector<long> Args::get_int_list(const std::string& f) const {
+  std::vector<long> out;
+  auto it = kv_.find(f);
+  if (it == kv_.end()) return out;
+  std::stringstream ss(it->second);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    size_t n = 0;
+    long v = 0;
+    try {
+      v = std::stol(item, &n);
+    } catch (const std::exception&) {
+      n = 0;
+    }
+    if (item.empty() || n != item.size())
+      throw_error("rynn ", cmd_, ": ", f, ": '", item, "' is not an integer (expected a list like 0,3)");
+    out.push_back(v);
+  }
+  return out;
 }
 
 double Args::get_double(const std::string& f, double def) const {

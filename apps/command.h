@@ -32,6 +32,8 @@ class Args {
   std::string require(const std::string& flag) const;
   long get_int(const std::string& flag, long def) const;
   double get_double(const std::string& flag, double def) const;
+  // A comma-separated list of integers ("0,3"); empty when the flag is absent.
+  std::vector<long> get_int_list(const std::string& flag) const;
   const std::vector<std::string>& positional() const { return pos_; }
 
  private:

@@ -3,33 +3,10 @@
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "apps/command.h"
 #include "core/check.h"
 #include "train/dagger.h"
-
-namespace {
-
-std::vector<int64_t> parse_ids(const std::string& s) {
-  std::vector<int64_t> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    size_t used = 0;
-    long v = -1;
-    try {
-      v = std::stol(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (item.empty() || used != item.size()) rynn::throw_error("rynn dagger: --tasks: '", item, "' is not a task id");
-    out.push_back(v);
-  }
-  return out;
-}
-
-}  // namespace
 
 RYNN_COMMAND(
     "dagger", "DAgger data: a trained run's policy drives the sim, the scripted expert labels each step",
@@ -64,15 +41,11 @@ RYNN_COMMAND(
       const long seed = a.get_int("--seed", (long)opt.seed);
       if (seed < 0) throw_error("rynn dagger: --seed must be >= 0, got ", seed);
       opt.seed = (uint64_t)seed;
-      if (a.has("--tasks")) opt.tasks = parse_ids(a.get("--tasks", ""));
+      for (long id : a.get_int_list("--tasks")) opt.tasks.push_back(id);
       opt.base = a.get("--base", "");
       opt.keep_failed = a.has("--keep-failed");
       opt.threads = (int)a.get_int("--threads", 1);
-      if (opt.threads < 1) throw_error("rynn dagger: --threads must be >= 1, got ", opt.threads);
-      // Cheap checks first, so a bad flag costs no model load.
-      if (opt.episodes < 1) throw_error("rynn dagger: --episodes must be >= 1, got ", opt.episodes);
-      if (!(opt.expert_share >= 0 && opt.expert_share <= 1))
-        throw_error("rynn dagger: --expert-share must be in 0..1, got ", opt.expert_share);
+      train::check(opt);  // before the model loads, so a bad flag costs nothing
       train::LoadedRun run = train::load_run(a.positional()[0]);
       nlohmann::json summary = {{"run", run.dir}, {"checkpoint_step", run.step}, {"out", out}, {"seed", opt.seed},
                                 {"expert_share", opt.expert_share}, {"tasks", nlohmann::json::array()}};

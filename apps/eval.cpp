@@ -4,7 +4,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "apps/command.h"
 #include "core/check.h"
@@ -22,19 +21,6 @@
 namespace {
 
 namespace fs = std::filesystem;
-
-std::vector<int64_t> parse_list(const std::string& s) {
-  std::vector<int64_t> v;
-  std::stringstream ss(s);
-  for (std::string p; std::getline(ss, p, ',');) {
-    try {
-      v.push_back(std::stoll(p));
-    } catch (const std::exception&) {
-      rynn::throw_error("rynn eval: --tasks expects comma-separated ids, got '", s, "'");
-    }
-  }
-  return v;
-}
 
 class Predictor : public rynn::eval::FramePredictor, public rynn::eval::FrameReference {
  public:
@@ -157,7 +143,11 @@ int run(const std::vector<std::string>& argv) {
     set_num_threads(1);
     std::string suite = a.get("--suite", cfg.eval.suite.empty() ? cfg.data.generate_suite : cfg.eval.suite);
     if (suite.empty()) throw_error("rynn eval: no suite (pass --suite or set eval.suite)");
-    std::vector<int64_t> tasks = a.has("--tasks") ? parse_list(a.get("--tasks", "")) : (cfg.eval.tasks.empty() ? cfg.data.tasks : cfg.eval.tasks);
+    std::vector<int64_t> tasks = cfg.eval.tasks.empty() ? cfg.data.tasks : cfg.eval.tasks;
+    if (a.has("--tasks")) {
+      tasks.clear();
+      for (long id : a.get_int_list("--tasks")) tasks.push_back(id);
+    }
     eval::RolloutEvalOptions ro;
     ro.trials = (int)trials;
     ro.wait_steps = (int)cfg.eval.wait_steps;

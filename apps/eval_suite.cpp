@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "apps/command.h"
 #include "core/check.h"
@@ -29,22 +28,6 @@ class RandomPolicy : public rynn::sim::Policy {
   rynn::Rng rng_;
   int dim_;
 };
-
-std::vector<int> parse_list(const std::string& s, const std::string& flag) {
-  std::vector<int> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    try {
-      size_t used = 0;
-      out.push_back(std::stoi(item, &used));
-      if (used != item.size()) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      rynn::throw_error("rynn eval-expert: ", flag, ": not a comma-separated list of integers: '", s, "'");
-    }
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -75,8 +58,8 @@ RYNN_COMMAND("eval-expert", "closed-loop evaluation of the scripted expert (or a
                opt.policy_per_episode = true;
                opt.progress = true;
                const uint64_t seed = static_cast<uint64_t>(args.get_int("--seed", 0));
-               const std::vector<int> tasks = args.has("--tasks") ? parse_list(args.get("--tasks", ""), "--tasks")
-                                                                  : std::vector<int>{};
+               std::vector<int> tasks;
+               for (long id : args.get_int_list("--tasks")) tasks.push_back(static_cast<int>(id));
                rynn::eval::PolicyFactory factory = [&](const rynn::eval::PolicyRequest& r)
                    -> std::unique_ptr<rynn::sim::Policy> {
                  const uint64_t s = seed + static_cast<uint64_t>(r.init_index);

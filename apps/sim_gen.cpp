@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "apps/command.h"
 #include "core/check.h"
@@ -14,26 +13,15 @@
 
 namespace {
 
-std::vector<int> parse_tasks(const std::string& s, int n, const std::string& suite) {
+// --tasks as ids, checked against the suite.
+std::vector<int> task_ids(const rynn::app::Args& args, int n, const std::string& suite) {
   std::vector<int> out;
-  if (s.empty()) {
-    for (int i = 0; i < n; ++i) out.push_back(i);
-    return out;
-  }
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    size_t used = 0;
-    int v = -1;
-    try {
-      v = std::stoi(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != item.size() || item.empty()) rynn::throw_error("rynn sim gen: --tasks: '", item, "' is not a task id");
+  for (long v : args.get_int_list("--tasks")) {
     if (v < 0 || v >= n) rynn::throw_error("rynn sim gen: --tasks: suite '", suite, "' has tasks 0..", n - 1, ", got ", v);
-    out.push_back(v);
+    out.push_back(static_cast<int>(v));
   }
+  if (out.empty())  // no --tasks (or an empty list): every task of the suite
+    for (int i = 0; i < n; ++i) out.push_back(i);
   return out;
 }
 
@@ -67,7 +55,7 @@ RYNN_COMMAND(
       const auto t0 = std::chrono::steady_clock::now();
       const std::string suite = args.require("--suite");
       const auto infos = sim::tasks(suite);
-      const auto ids = parse_tasks(args.get("--tasks", ""), static_cast<int>(infos.size()), suite);
+      const auto ids = task_ids(args, static_cast<int>(infos.size()), suite);
       const bool dry = args.has("--dry-run");
       const uint64_t seed = static_cast<uint64_t>(args.get_int("--seed", 0));
       const std::string format = args.get("--format", "libero");

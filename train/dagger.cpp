@@ -17,6 +17,13 @@ namespace rynn::train {
 
 namespace fs = std::filesystem;
 
+void check(const DaggerOptions& opt) {
+  if (opt.episodes < 1) throw_error("rynn dagger: --episodes must be >= 1, got ", opt.episodes);
+  if (!(opt.expert_share >= 0 && opt.expert_share <= 1))
+    throw_error("rynn dagger: --expert-share must be in 0..1, got ", opt.expert_share);
+  if (opt.threads < 1) throw_error("rynn dagger: --threads must be >= 1, got ", opt.threads);
+}
+
 std::vector<DaggerTaskResult> generate_dagger(const LoadedRun& run, const std::string& out_dir, const DaggerOptions& opt) {
   const RunConfig& cfg = run.cfg;
   const std::string& suite = cfg.data.generate_suite;
@@ -31,9 +38,7 @@ std::vector<DaggerTaskResult> generate_dagger(const LoadedRun& run, const std::s
   for (int64_t id : ids)
     if (id < 0 || id >= (int64_t)infos.size())
       throw_error("rynn dagger: --tasks: suite ", suite, " has tasks 0..", infos.size() - 1, ", got ", id);
-  if (opt.episodes < 1) throw_error("rynn dagger: --episodes must be >= 1, got ", opt.episodes);
-  if (!(opt.expert_share >= 0 && opt.expert_share <= 1))
-    throw_error("rynn dagger: --expert-share must be in 0..1, got ", opt.expert_share);
+  check(opt);
   if (fs::exists(out_dir)) throw_error("rynn dagger: ", out_dir, ": exists; DAgger data go to a new directory");
   std::vector<std::string> base_files;
   if (!opt.base.empty()) {
@@ -75,9 +80,9 @@ std::vector<DaggerTaskResult> generate_dagger(const LoadedRun& run, const std::s
     res.name = env->info().name;
     const std::string& instruction = env->info().instruction;
     std::vector<data::Episode> eps;
+    ModelPolicy learner(run, instruction, po);  // sim::run_episode resets it for every episode
     for (int k = 0; k < opt.episodes; ++k) {
       auto expert = sim::make_expert(*env, sim::demo_expert_seed(opt.seed, id, k));
-      ModelPolicy learner(run, instruction, po);
       sim::RolloutOptions ro;
       ro.demo_init = true;
       ro.driver = &learner;

@@ -30,6 +30,10 @@ struct DaggerTaskResult {
   int64_t driven_steps = 0, steps = 0;  // steps that ran the policy's action, of all steps tried
 };
 
+// rynn::Error naming the option when opt.episodes < 1 or opt.expert_share is outside 0..1 (generate_dagger checks
+// this too; a caller can run it before loading the model).
+void check(const DaggerOptions& opt);
+
 // Writes <out_dir>/<task name>_dagger<seed>.hdf5 per task (LIBERO layout, the expert's actions; none for a task with
 // nothing to keep) and copies opt.base's files in beside them. out_dir must not exist: everything is written to
 // out_dir.partial and renamed at the end, so a failure leaves no half dataset. rynn::Error on bad options, and

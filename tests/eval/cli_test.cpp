@@ -241,6 +241,7 @@ TEST(EvalExpertCli, SolvesTheTaskAndShowsProgress) {
   EXPECT_NE(r.err.find("eval spatial 2/2"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("2/2 success"), std::string::npos) << r.err;
   expect_error({"eval-expert", "--suite", "spatial", "--trials", "0", "--out", out.string()}, "--trials must be >= 1");
+  expect_error({"eval-expert", "--suite", "spatial", "--tasks", "0,1x", "--out", out.string()}, "--tasks: '1x' is not an integer");
 }
 
 }  // namespace

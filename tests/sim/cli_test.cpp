@@ -75,6 +75,12 @@ TEST(SimCli, BadSuiteIsOneLineError) {
   r = run("sim play --suite goal --task 12 --out x.mp4");
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("has tasks 0..9"), std::string::npos) << r.err;
+  r = run("sim gen --suite goal --tasks 0,x --demos 1 --out x_never");  // --tasks, as every command reads it
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("rynn sim gen: --tasks: 'x' is not an integer"), std::string::npos) << r.err;
+  r = run("sim gen --suite goal --tasks 12 --demos 1 --out x_never");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("suite 'goal' has tasks 0..9, got 12"), std::string::npos) << r.err;
 }
 
 TEST(SimCli, PlayWritesVideo) {

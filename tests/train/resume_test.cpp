@@ -7,45 +7,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <thread>
-#include <algorithm>
 
-#include "data/libero.h"
+#include "tests/train/cli_helpers.h"
 
-namespace fs = std::filesystem;
-
-static std::string bin() { return std::getenv("RYNN_BIN") ? std::getenv("RYNN_BIN") : "rynn"; }
-static std::string src() { return RYNN_SOURCE_DIR; }
-static fs::path work() {
-  static fs::path d = fs::temp_directory_path() / ("rynn_resume_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
-static std::string common() {
-  return " out_dir=" + (work() / "runs").string() + " data.path=" + (work() / "data").string() + " train.threads=1 --quiet";
-}
-
-static std::vector<nlohmann::json> metrics(const fs::path& run) {
-  std::vector<nlohmann::json> v;
-  std::ifstream in(run / "metrics.jsonl");
-  for (std::string l; std::getline(in, l);)
-    if (!l.empty()) v.push_back(nlohmann::json::parse(l));
-  return v;
-}
-
-static std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  return std::string((std::istreambuf_iterator<char>(f)), {});
-}
-
-static int sh(const std::string& cmd) { return std::system((cmd + " > /dev/null 2>&1").c_str()); }
+using namespace rynn_test;
 
 TEST(TrainCli, BadConfigFailsBeforeAnyWork) {
   fs::path bad = work() / "bad.yaml";
@@ -116,7 +86,7 @@ TEST(TrainCli, KilledRunResumesToTheSameNumbers) {
 // every dim measured, the Markdown table written; --open-loop 0 leaves it out.
 TEST(EvalCli, ReportHasTheOpenLoopActionErrorOfHeldOutAndTrainingEpisodes) {
   fs::path run = work() / "runs" / "straight";
-  ASSERT_TRUE(fs::exists(run / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
+  ASSERT_TRUE(straight_ready());
   fs::path out = work() / "eval_open_loop";
   fs::remove_all(out);
   ASSERT_EQ(sh(bin() + " eval " + run.string() + " --policy-only --tasks 0 --trials 1 --videos 0 --threads 1 --open-loop 2 --out " +
@@ -221,7 +191,7 @@ TEST(EvalCli, ReportHasTheOpenLoopActionErrorOfHeldOutAndTrainingEpisodes) {
 // RolloutEval.StartsFromRecordedStates checks the episodes); the report says so, and each trial has its progress.
 TEST(EvalCli, StartsFromTrainingEpisodes) {
   fs::path run = work() / "runs" / "straight";
-  ASSERT_TRUE(fs::exists(run / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
+  ASSERT_TRUE(straight_ready());
   fs::path out = work() / "eval_starts";
   fs::remove_all(out);
   ASSERT_EQ(sh(bin() + " eval " + run.string() + " --policy-only --tasks 0 --trials 1 --videos 0 --threads 1 --open-loop 0" +
@@ -254,7 +224,7 @@ TEST(EvalCli, StartsFromTrainingEpisodes) {
 // trial's nearest approach to its item differs; the report records m; bad values and --replan with it are errors.
 TEST(EvalCli, TemporalEnsembling) {
   fs::path run = work() / "runs" / "straight";
-  ASSERT_TRUE(fs::exists(run / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
+  ASSERT_TRUE(straight_ready());
   auto reach = [&](const std::string& flags, const std::string& name) {
     fs::path out = work() / name;
     fs::remove_all(out);
@@ -273,7 +243,7 @@ TEST(EvalCli, TemporalEnsembling) {
   const auto [m_again, reach_again] = reach("--ensemble 0.01", "eval_ens2");
   EXPECT_EQ(reach_again, reach_ens);  // deterministic
   std::string err = (work() / "ens_err.txt").string();
-  for (const std::string& bad : {"--ensemble -0.5", "--ensemble 0.01 --replan 2"}) {
+  for (const char* bad : {"--ensemble -0.5", "--ensemble 0.01 --replan 2"}) {
     int rc = std::system((bin() + " eval " + run.string() + " --policy-only --trials 1 --open-loop 0 " + bad + " --out " +
                           (work() / "eval_bad").string() + " 2> " + err).c_str());
     EXPECT_EQ(WEXITSTATUS(rc), 1) << bad;
@@ -288,7 +258,7 @@ TEST(EvalCli, TemporalEnsembling) {
 // instruction alone, the BPE would differ and the same ids would mean other text).
 TEST(TrainCli, InitFromAnotherRunKeepsItsTokenizers) {
   fs::path src_run = work() / "runs" / "straight";
-  ASSERT_TRUE(fs::exists(src_run / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
+  ASSERT_TRUE(straight_ready());
   const std::string other = " data.path=" + (work() / "data_task2").string() + " data.tasks=[2] vq.dir=" +
                             (work() / "tokenizer_data_32").string() + " train.steps=2 train.ckpt_every=2";
   const std::string err = (work() / "init_err.txt").string();
@@ -345,7 +315,7 @@ TEST(TrainCli, InitFromAnotherRunKeepsItsTokenizers) {
 // would read other codes).
 TEST(TrainCli, InitFromAndEvalRefuseAnotherImageTokenizer) {
   const fs::path src_run = work() / "runs" / "straight";
-  ASSERT_TRUE(fs::exists(src_run / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
+  ASSERT_TRUE(straight_ready());
   const auto rec = nlohmann::json::parse(slurp(src_run / "tokenizer" / "image_tokenizer.json"));
   const fs::path vq = work() / "tokenizer_data_32";
   EXPECT_EQ(rec.at("vq_dir").get<std::string>(), vq.string());
@@ -403,7 +373,7 @@ TEST(TrainCli, InitFromAndEvalRefuseAnotherImageTokenizer) {
 // below 1 is refused before any evaluation starts.
 TEST(EvalCli, WorldModelStageShowsProgressAndThreadsAreChecked) {
   fs::path run = work() / "runs" / "straight";
-  ASSERT_TRUE(fs::exists(run / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
+  ASSERT_TRUE(straight_ready());
   fs::path out = work() / "eval_wm";
   const std::string err = (work() / "wm_err.txt").string();
   auto read_err = [&] { return slurp(err); };
@@ -441,243 +411,4 @@ TEST(EvalCli, RunDirectoryWithoutCheckpointsIsOneClearError) {
   EXPECT_NE(err.find("no checkpoint"), std::string::npos) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;  // one line
   EXPECT_FALSE(fs::exists(run / "report.json"));
-}
-
-// The tensor names in a checkpoint's model.safetensors (its JSON header).
-static std::string weight_names(const fs::path& run) {
-  fs::path last;
-  for (const auto& e : fs::directory_iterator(run / "checkpoints")) last = std::max(last, e.path());
-  std::ifstream f(last / "model.safetensors", std::ios::binary);
-  uint64_t n = 0;
-  f.read(reinterpret_cast<char*>(&n), 8);
-  std::string header(n, '\0');
-  f.read(header.data(), (std::streamsize)n);
-  return header;
-}
-
-// The Action Transformer's parameter count that `rynn model info` gives for a run's config.yaml.
-static int64_t head_params(const fs::path& run) {
-  fs::path o = work() / ("info_" + run.filename().string() + ".json");
-  EXPECT_EQ(std::system((bin() + " model info " + (run / "config.yaml").string() + " model.vocab=1000 > " + o.string() +
-                         " 2> /dev/null").c_str()),
-            0);
-  return nlohmann::json::parse(std::ifstream(o)).at("params").at("action_head").get<int64_t>();
-}
-
-// Without model.vocab, `rynn model info` on a run's config.yaml takes the run's own vocabulary (the rows of its
-// embedding table, tokenizer/vocab.json); its decoder parameters then equal those of the run's checkpoint.
-TEST(TrainCli, ModelInfoTakesARunsOwnVocabulary) {
-  fs::path run = work() / "runs" / "straight";
-  ASSERT_TRUE(fs::exists(run / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
-  const int64_t size = nlohmann::json::parse(std::ifstream(run / "tokenizer" / "vocab.json")).at("size").get<int64_t>();
-  fs::path o = work() / "info_own_vocab.json";
-  ASSERT_EQ(std::system((bin() + " model info " + (run / "config.yaml").string() + " > " + o.string() + " 2> /dev/null").c_str()), 0);
-  auto j = nlohmann::json::parse(std::ifstream(o));
-  EXPECT_EQ(j.at("vocab").get<int64_t>(), size);
-  EXPECT_EQ(j.at("vocab_source").get<std::string>(), (run / "tokenizer" / "vocab.json").string());
-  // The embedding table and the LM head are vocab x d_model each; the checkpoint's header names their shape.
-  const std::string header = weight_names(run);
-  const std::string want = "\"shape\":[" + std::to_string(size) + ",";
-  const auto at = header.find("model.embed_tokens.weight");
-  ASSERT_NE(at, std::string::npos) << header.substr(0, 300);
-  const std::string entry = header.substr(at, header.find('}', at) - at);  // this tensor's own fields
-  EXPECT_NE(entry.find(want), std::string::npos) << entry;
-  EXPECT_EQ(j.at("params").at("decoder_embed_tokens").get<int64_t>() % size, 0);
-}
-
-// model.head_state: the Action Transformer gets the normalised state as a token. A run trains with it, its
-// checkpoint holds action_head.state_proj, and rynn eval acts with it (the policy passes the state: a head that
-// takes the state and gets none is an error). Without sequence.state it is one config error.
-TEST(TrainCli, HeadStateRunTrainsAndActs) {
-  ASSERT_TRUE(fs::exists(work() / "runs" / "straight" / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
-  const std::string cfg = src() + "/configs/tiny.yaml";
-  ASSERT_EQ(sh(bin() + " train " + cfg + common() + " name=head_state model.head_state=true train.steps=4 train.ckpt_every=4"), 0);
-  fs::path run = work() / "runs" / "head_state";
-  EXPECT_NE(weight_names(run).find("action_head.state_proj.weight"), std::string::npos);
-  EXPECT_EQ(weight_names(work() / "runs" / "straight").find("state_proj"), std::string::npos);
-  fs::path out = work() / "eval_head_state";
-  ASSERT_EQ(sh(bin() + " eval " + run.string() + " --policy-only --tasks 0 --trials 1 --videos 0 --threads 1 --open-loop 1 --out " +
-               out.string()),
-            0);
-  auto j = nlohmann::json::parse(std::ifstream(out / "report.json"));
-  EXPECT_GT(j.at("open_loop_l1").get<double>(), 0.0);
-  EXPECT_TRUE(j.at("success_rate").is_number());  // the closed loop ran too
-
-  // `rynn model info` reads a run's config.yaml (every key rynn train writes) and counts state_proj:
-  // S * head_d + head_d = (8 + 1) * 32 more head parameters than the plain run (both tiny).
-  EXPECT_EQ(head_params(run) - head_params(work() / "runs" / "straight"), (8 + 1) * 32);
-
-  std::string err_file = (work() / "err_head_state.txt").string();
-  int rc = std::system((bin() + " train " + cfg + common() + " name=head_state_bad model.head_state=true sequence.state=false 2> " +
-                        err_file).c_str());
-  EXPECT_NE(rc, 0);
-  std::ifstream in(err_file);
-  std::string err((std::istreambuf_iterator<char>(in)), {});
-  EXPECT_NE(err.find("model.head_state needs sequence.state"), std::string::npos) << err;
-}
-
-// sequence.state_drop: state dims held at their midpoint (tokenizers/sequence_test.cpp checks the tokens). The
-// list reaches the run's config.yaml and the sequence builder of training and of rynn eval; a dim past the
-// state (8 on the Panda) and a drop without the state block are one clear error each.
-TEST(TrainCli, StateDropRunTrainsAndActs) {
-  ASSERT_TRUE(fs::exists(work() / "runs" / "straight" / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
-  const std::string cfg = src() + "/configs/tiny.yaml";
-  ASSERT_EQ(sh(bin() + " train " + cfg + common() + " name=state_drop 'sequence.state_drop=[6,7]' train.steps=4 train.ckpt_every=4"), 0);
-  fs::path run = work() / "runs" / "state_drop";
-  const std::string yaml = slurp(run / "config.yaml");
-  EXPECT_NE(yaml.find("state_drop: [6, 7]"), std::string::npos) << yaml;
-  fs::path out = work() / "eval_state_drop";
-  ASSERT_EQ(sh(bin() + " eval " + run.string() + " --policy-only --tasks 0 --trials 1 --videos 0 --threads 1 --open-loop 1 --out " +
-               out.string()),
-            0);
-  EXPECT_GT(nlohmann::json::parse(std::ifstream(out / "report.json")).at("open_loop_l1").get<double>(), 0.0);
-
-  auto fails_with = [&](const std::string& args, const std::string& name, const std::string& want) {
-    const fs::path err_file = work() / ("err_" + name + ".txt");
-    int rc = std::system((bin() + " train " + cfg + common() + " name=" + name + " " + args + " 2> " + err_file.string()).c_str());
-    EXPECT_NE(rc, 0) << args;
-    const std::string err = slurp(err_file);
-    EXPECT_NE(err.find(want), std::string::npos) << err;
-    EXPECT_FALSE(fs::exists(work() / "runs" / name / "checkpoints")) << args;
-  };
-  fails_with("'sequence.state_drop=[8]' train.steps=4", "state_drop_past", "state_drop dim 8 is outside the state's 0..7");
-  fails_with("'sequence.state_drop=[6]' sequence.state=false train.steps=4", "state_drop_nostate",
-             "sequence.state_drop needs sequence.state: true");
-}
-
-// model.head_text: the Action Transformer's queries get the pooled instruction. A run trains with it, its
-// checkpoint holds action_head.text_proj, rynn eval acts with it (a head with the text path that gets no pooled
-// text is an error), and `rynn model info` counts d_model * head_d + head_d = (64 + 1) * 32 more parameters.
-TEST(TrainCli, HeadTextRunTrainsAndActs) {
-  ASSERT_TRUE(fs::exists(work() / "runs" / "straight" / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
-  const std::string cfg = src() + "/configs/tiny.yaml";
-  ASSERT_EQ(sh(bin() + " train " + cfg + common() + " name=head_text model.head_text=true train.steps=4 train.ckpt_every=4"), 0);
-  fs::path run = work() / "runs" / "head_text";
-  EXPECT_NE(weight_names(run).find("action_head.text_proj.weight"), std::string::npos);
-  EXPECT_EQ(weight_names(work() / "runs" / "straight").find("text_proj"), std::string::npos);
-  fs::path out = work() / "eval_head_text";
-  ASSERT_EQ(sh(bin() + " eval " + run.string() + " --policy-only --tasks 0 --trials 1 --videos 0 --threads 1 --open-loop 1 --out " +
-               out.string()),
-            0);
-  auto j = nlohmann::json::parse(std::ifstream(out / "report.json"));
-  EXPECT_GT(j.at("open_loop_l1").get<double>(), 0.0);
-  EXPECT_TRUE(j.at("success_rate").is_number());
-  EXPECT_EQ(head_params(run) - head_params(work() / "runs" / "straight"), (64 + 1) * 32);
-}
-
-// A discrete run trained without the action mask (sequence.action_mask=false, the causal rows of the chunk-length
-// ablation) acts by decoding block by block under the causal mask it was trained with; one trained with the mask
-// decodes all blocks at once (tests/nn/action_decoding_test.cpp checks both decoders). report.json says which.
-TEST(TrainCli, DiscreteCausalRunDecodesAsItWasTrained) {
-  ASSERT_TRUE(fs::exists(work() / "runs" / "straight" / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
-  const std::string cfg = src() + "/configs/tiny.yaml";
-  for (const char* mask : {"false", "true"}) {
-    const std::string name = std::string("discrete_mask_") + mask;
-    ASSERT_EQ(sh(bin() + " train " + cfg + common() + " name=" + name + " model.head=discrete model.alpha=0 sequence.action_mask=" +
-                 mask + " train.steps=4 train.ckpt_every=4"),
-              0);
-    fs::path out = work() / ("eval_" + name);
-    ASSERT_EQ(sh(bin() + " eval " + (work() / "runs" / name).string() +
-                 " --policy-only --tasks 0 --trials 1 --videos 0 --threads 1 --open-loop 1 --out " + out.string()),
-              0);
-    auto j = nlohmann::json::parse(std::ifstream(out / "report.json"));
-    EXPECT_EQ(j.at("meta").at("action_decode").get<std::string>(), std::string(mask) == "false" ? "causal" : "parallel") << mask;
-    EXPECT_EQ(j.at("meta").at("action_mask").get<bool>(), std::string(mask) == "true");
-    EXPECT_GT(j.at("open_loop_l1").get<double>(), 0.0);
-    EXPECT_TRUE(j.at("success_rate").is_number());
-  }
-  // --decode forces one decoding (the causal run decoded under the action mask), and rejects anything else.
-  fs::path out = work() / "eval_discrete_forced";
-  ASSERT_EQ(sh(bin() + " eval " + (work() / "runs" / "discrete_mask_false").string() +
-               " --policy-only --trials 0 --open-loop 1 --decode parallel --out " + out.string()),
-            0);
-  EXPECT_EQ(nlohmann::json::parse(std::ifstream(out / "report.json")).at("meta").at("action_decode"), "parallel");
-  EXPECT_NE(sh(bin() + " eval " + (work() / "runs" / "discrete_mask_false").string() + " --decode sideways --out " + out.string()), 0);
-  EXPECT_NE(sh(bin() + " eval " + (work() / "runs" / "straight").string() + " --decode causal --out " + out.string()), 0);  // continuous
-}
-
-// rynn dagger: with --expert-share 1 its episodes are the expert's own demos from the same layouts and seeds (the
-// arrays of `rynn sim gen --seed 1`, value for value); with 0 the tiny run's policy drives every step from the same
-// first state while the labels stay the expert's; the aggregate (with --base) trains. Bad options fail before
-// anything is written, and an existing --out is left as it was.
-TEST(TrainCli, DaggerLabelsThePolicysStatesWithTheExpert) {
-  ASSERT_TRUE(fs::exists(work() / "runs" / "straight" / "config.yaml")) << "run TrainCli.KilledRunResumesToTheSameNumbers first";
-  const std::string run = (work() / "runs" / "straight").string();
-  const fs::path expert_dir = work() / "dagger_expert", policy_dir = work() / "dagger_policy", gen_dir = work() / "gen_seed1";
-  ASSERT_EQ(sh(bin() + " dagger " + run + " --out " + expert_dir.string() + " --episodes 2 --tasks 0 --expert-share 1 --seed 1 --base " +
-               (work() / "data").string()),
-            0);
-  ASSERT_EQ(sh(bin() + " sim gen --suite spatial --tasks 0 --demos 2 --res 64 --seed 1 --out " + gen_dir.string()), 0);
-  auto only = [](const fs::path& dir, const std::string& suffix) {
-    std::vector<fs::path> v;
-    for (const auto& e : fs::directory_iterator(dir)) {
-      const std::string n = e.path().filename().string();
-      if (n.size() > suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0) v.push_back(e.path());
-    }
-    return v;
-  };
-  const auto dagger_files = only(expert_dir, "_dagger1.hdf5"), gen_files = only(gen_dir, "_demo.hdf5");
-  ASSERT_EQ(dagger_files.size(), 1u);
-  ASSERT_EQ(gen_files.size(), 1u);
-  EXPECT_EQ(only(expert_dir, "_demo.hdf5").size(), only(work() / "data", "_demo.hdf5").size());  // --base linked in
-  const auto by_expert = rynn::data::read_libero(dagger_files[0].string()), gen = rynn::data::read_libero(gen_files[0].string());
-  ASSERT_EQ(by_expert.size(), 2u);
-  ASSERT_EQ(gen.size(), 2u);
-  for (int i = 0; i < 2; ++i) {
-    EXPECT_EQ(by_expert[i].actions, gen[i].actions) << i;
-    EXPECT_EQ(by_expert[i].state, gen[i].state) << i;
-    EXPECT_EQ(by_expert[i].front, gen[i].front) << i;
-    EXPECT_EQ(by_expert[i].instruction, gen[i].instruction);
-  }
-
-  const fs::path summary = work() / "dagger_policy.json";
-  ASSERT_EQ(std::system((bin() + " dagger " + run + " --out " + policy_dir.string() +
-                         " --episodes 1 --tasks 0 --expert-share 0 --seed 1 --keep-failed > " + summary.string() + " 2> /dev/null")
-                            .c_str()),
-            0);
-  const auto j = nlohmann::json::parse(slurp(summary));
-  EXPECT_EQ(j.at("tasks").at(0).at("policy_step_share").get<double>(), 1.0);
-  EXPECT_EQ(j.at("tasks").at(0).at("written").get<int>(), 1);
-  const auto driven = rynn::data::read_libero(only(policy_dir, "_dagger1.hdf5").at(0).string());
-  ASSERT_EQ(driven.size(), 1u);
-  const auto& d = driven[0];
-  ASSERT_GT(d.length, 1);
-  EXPECT_EQ(std::vector<float>(d.state.begin(), d.state.begin() + 8), std::vector<float>(gen[0].state.begin(), gen[0].state.begin() + 8));
-  const int64_t n = std::min(d.length, gen[0].length);
-  EXPECT_NE(std::vector<float>(d.state.begin(), d.state.begin() + 8 * n), std::vector<float>(gen[0].state.begin(), gen[0].state.begin() + 8 * n));
-  EXPECT_EQ(std::vector<float>(d.actions.begin(), d.actions.begin() + 7), std::vector<float>(gen[0].actions.begin(), gen[0].actions.begin() + 7));
-  for (int64_t t = 0; t < d.length; ++t) {  // the expert's commands: in [-1, 1], the gripper one of its levels
-    const float g = d.actions[t * 7 + 6];
-    EXPECT_TRUE(g == -1.0f || g == 0.0f || g == 1.0f) << t << " " << g;
-    for (int k = 0; k < 6; ++k) EXPECT_LE(std::abs(d.actions[t * 7 + k]), 1.0f);
-  }
-
-  // The aggregate trains from the driving run's weights (and its image tokenizer).
-  ASSERT_EQ(sh(bin() + " train " + src() + "/configs/tiny.yaml" + common() + " data.path=" + expert_dir.string() +
-               " vq.dir=" + (work() / "tokenizer_data_32").string() + " name=dagger_ft train.init_from=" + run +
-               " train.steps=2 train.ckpt_every=2"),
-            0);
-  EXPECT_EQ(metrics(work() / "runs" / "dagger_ft").size(), 2u);
-
-  auto fails_with = [&](const std::string& args, const std::string& name, const std::string& want) {
-    const fs::path err_file = work() / ("err_" + name + ".txt");
-    int rc = std::system((bin() + " dagger " + run + " " + args + " > /dev/null 2> " + err_file.string()).c_str());
-    EXPECT_NE(rc, 0) << args;
-    const std::string err = slurp(err_file);
-    EXPECT_NE(err.find(want), std::string::npos) << err;
-  };
-  const auto before = fs::last_write_time(dagger_files[0]);
-  fails_with("--out " + expert_dir.string() + " --episodes 1", "dagger_exists", "exists; DAgger data go to a new directory");
-  EXPECT_EQ(fs::last_write_time(dagger_files[0]), before);
-  EXPECT_EQ(rynn::data::read_libero(dagger_files[0].string()).size(), 2u);
-  const fs::path fresh = work() / "dagger_never";
-  fails_with("--out " + fresh.string() + " --expert-share 2", "dagger_share", "--expert-share must be in 0..1, got 2");
-  fails_with("--out " + fresh.string() + " --base " + (work() / "no_such").string(), "dagger_base", "no_such: no such file or directory");
-  fails_with("--out " + fresh.string() + " --tasks 70", "dagger_task", "suite spatial has tasks 0..");
-  fails_with("--out " + fresh.string() + " --tasks 0 --base " + expert_dir.string(), "dagger_same_seed",
-             "has the name this run would write (the same --seed)");
-  // Nothing to keep (the tiny policy alone succeeds nowhere, failures not kept): an error, no directory.
-  fails_with("--out " + fresh.string() + " --episodes 1 --tasks 0 --expert-share 0", "dagger_none", "no episode to keep");
-  EXPECT_FALSE(fs::exists(fresh));
-  EXPECT_FALSE(fs::exists(fresh.string() + ".partial"));
 }
