@@ -45,7 +45,8 @@ RYNN_COMMAND(
       opt.base = a.get("--base", "");
       opt.keep_failed = a.has("--keep-failed");
       opt.threads = (int)a.get_int("--threads", 1);
-      train::check(opt);  // before the model loads, so a bad flag costs nothing
+      // Every check that needs no model first, so a bad flag or task id costs no model load.
+      train::plan_dagger(train::load_run_dir_config(a.positional()[0]), a.positional()[0], out, opt);
       train::LoadedRun run = train::load_run(a.positional()[0]);
       nlohmann::json summary = {{"run", run.dir}, {"checkpoint_step", run.step}, {"out", out}, {"seed", opt.seed},
                                 {"expert_share", opt.expert_share}, {"tasks", nlohmann::json::array()}};

@@ -24,33 +24,42 @@ void check(const DaggerOptions& opt) {
   if (opt.threads < 1) throw_error("rynn dagger: --threads must be >= 1, got ", opt.threads);
 }
 
-std::vector<DaggerTaskResult> generate_dagger(const LoadedRun& run, const std::string& out_dir, const DaggerOptions& opt) {
-  const RunConfig& cfg = run.cfg;
-  const std::string& suite = cfg.data.generate_suite;
-  if (suite.empty())
-    throw_error("rynn dagger: ", run.dir, ": data.generate_suite is empty; DAgger needs the sim suite the run's demos came from");
-  const auto infos = sim::tasks(suite);
-  if (infos.empty() || infos[0].action_dim != 7)
-    throw_error("rynn dagger: suite ", suite, ": DAgger writes LIBERO files, which hold the Panda's state (7-D actions)");
-  std::vector<int64_t> ids = opt.tasks.empty() ? cfg.data.tasks : opt.tasks;
-  if (ids.empty())
-    for (const auto& t : infos) ids.push_back(t.id);
-  for (int64_t id : ids)
-    if (id < 0 || id >= (int64_t)infos.size())
-      throw_error("rynn dagger: --tasks: suite ", suite, " has tasks 0..", infos.size() - 1, ", got ", id);
+DaggerPlan plan_dagger(const RunConfig& cfg, const std::string& run_dir, const std::string& out_dir,
+                       const DaggerOptions& opt) {
   check(opt);
+  DaggerPlan p;
+  p.suite = cfg.data.generate_suite;
+  if (p.suite.empty())
+    throw_error("rynn dagger: ", run_dir, ": data.generate_suite is empty; DAgger needs the sim suite the run's demos came from");
+  const auto infos = sim::tasks(p.suite);
+  if (infos.empty() || infos[0].action_dim != 7)
+    throw_error("rynn dagger: suite ", p.suite, ": DAgger writes LIBERO files, which hold the Panda's state (7-D actions)");
+  p.tasks = opt.tasks.empty() ? cfg.data.tasks : opt.tasks;
+  if (p.tasks.empty())
+    for (const auto& t : infos) p.tasks.push_back(t.id);
+  for (int64_t id : p.tasks)
+    if (id < 0 || id >= (int64_t)infos.size())
+      throw_error("rynn dagger: --tasks: suite ", p.suite, " has tasks 0..", infos.size() - 1, ", got ", id);
   if (fs::exists(out_dir)) throw_error("rynn dagger: ", out_dir, ": exists; DAgger data go to a new directory");
-  std::vector<std::string> base_files;
   if (!opt.base.empty()) {
     if (!fs::exists(opt.base)) throw_error("rynn dagger: --base: ", opt.base, ": no such file or directory");
-    base_files = data::libero_files(opt.base);  // rynn::Error when it holds none
+    p.base_files = data::libero_files(opt.base);  // rynn::Error when it holds none
   }
   // One file per task and seed, so the aggregate of an earlier iteration can be the next one's --base.
-  auto file_name = [&](const std::string& task) { return task + "_dagger" + std::to_string(opt.seed) + ".hdf5"; };
-  for (const auto& f : base_files)
-    for (int64_t id : ids)
-      if (fs::path(f).filename() == file_name(infos[id].name))
+  for (int64_t id : p.tasks) p.files.push_back(infos[id].name + "_dagger" + std::to_string(opt.seed) + ".hdf5");
+  for (const auto& f : p.base_files)
+    for (const auto& name : p.files)
+      if (fs::path(f).filename() == name)
         throw_error("rynn dagger: --base: ", f, " has the name this run would write (the same --seed); pass another --seed");
+  return p;
+}
+
+std::vector<DaggerTaskResult> generate_dagger(const LoadedRun& run, const std::string& out_dir, const DaggerOptions& opt) {
+  const RunConfig& cfg = run.cfg;
+  const DaggerPlan plan = plan_dagger(cfg, run.dir, out_dir, opt);
+  const std::string& suite = plan.suite;
+  const std::vector<int64_t>& ids = plan.tasks;
+  const std::vector<std::string>& base_files = plan.base_files;
 
   // The gripper commands the policy may give, as `rynn eval` takes them: those of the run's training demos.
   std::vector<float> levels;
@@ -72,7 +81,8 @@ std::vector<DaggerTaskResult> generate_dagger(const LoadedRun& run, const std::s
   std::vector<DaggerTaskResult> results;
   Progress bar("dagger " + suite, (int64_t)ids.size() * opt.episodes);
   int64_t done = 0;
-  for (int64_t id : ids) {
+  for (size_t i = 0; i < ids.size(); ++i) {
+    const int64_t id = ids[i];
     auto env = sim::Env::make(suite, (int)id, (int)cfg.data.render_res);
     if (cfg.data.shared_layouts) env->share_demo_layouts();
     DaggerTaskResult res;
@@ -101,8 +111,8 @@ std::vector<DaggerTaskResult> generate_dagger(const LoadedRun& run, const std::s
     }
     res.written = (int64_t)eps.size();
     if (!eps.empty()) {
-      res.file = (fs::path(out_dir) / file_name(res.name)).string();
-      data::write_libero((fs::path(tmp) / file_name(res.name)).string(), eps,
+      res.file = (fs::path(out_dir) / plan.files[i]).string();
+      data::write_libero((fs::path(tmp) / plan.files[i]).string(), eps,
                          {"rynn_sim_" + suite, "rynn_" + suite + "_" + res.name, suite + "/" + res.name + ".bddl"});
     }
     results.push_back(res);

@@ -30,9 +30,21 @@ struct DaggerTaskResult {
   int64_t driven_steps = 0, steps = 0;  // steps that ran the policy's action, of all steps tried
 };
 
-// rynn::Error naming the option when opt.episodes < 1 or opt.expert_share is outside 0..1 (generate_dagger checks
-// this too; a caller can run it before loading the model).
+// rynn::Error naming the option when opt.episodes < 1, opt.expert_share is outside 0..1 or opt.threads < 1.
 void check(const DaggerOptions& opt);
+
+// What a DAgger run will write, from the run's config alone (no model): the suite, the task ids, one file name per
+// task, and opt.base's files. rynn::Error for a bad option (check(opt)), a run without data.generate_suite or with
+// a non-Panda suite, a task id outside the suite, an out_dir that exists, a missing --base, or a --base file with
+// the name this run would write. generate_dagger calls it; `rynn dagger` calls it before the model loads.
+struct DaggerPlan {
+  std::string suite;
+  std::vector<int64_t> tasks;
+  std::vector<std::string> files;       // <task name>_dagger<seed>.hdf5, one per task
+  std::vector<std::string> base_files;  // opt.base's LIBERO files
+};
+DaggerPlan plan_dagger(const RunConfig& cfg, const std::string& run_dir, const std::string& out_dir,
+                       const DaggerOptions& opt);
 
 // Writes <out_dir>/<task name>_dagger<seed>.hdf5 per task (LIBERO layout, the expert's actions; none for a task with
 // nothing to keep) and copies opt.base's files in beside them. out_dir must not exist: everything is written to

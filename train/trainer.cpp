@@ -471,12 +471,16 @@ std::shared_ptr<const tok::ImageTokenizer> image_tokenizer_for(const RunConfig& 
   return t;
 }
 
+RunConfig load_run_dir_config(const std::string& run_dir) {
+  const fs::path cfg_path = fs::path(run_dir) / "config.yaml";
+  if (!fs::exists(cfg_path)) throw_error(run_dir, ": not a run directory (no config.yaml)");
+  return load_run_config(cfg_path.string());
+}
+
 LoadedRun load_run(const std::string& run_dir) {
   LoadedRun r;
   r.dir = run_dir;
-  fs::path cfg_path = fs::path(run_dir) / "config.yaml";
-  if (!fs::exists(cfg_path)) throw_error(run_dir, ": not a run directory (no config.yaml)");
-  r.cfg = load_run_config(cfg_path.string());
+  r.cfg = load_run_dir_config(run_dir);
   auto ck = latest_checkpoint(run_dir);
   if (!ck) throw_error(run_dir, ": no checkpoint (checkpoints/step_*/) to evaluate");
   Checkpoint c = load_checkpoint(*ck, false);

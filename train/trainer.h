@@ -42,6 +42,8 @@ struct LoadedRun {
   std::vector<int64_t> train_episodes, val_episodes;
 };
 LoadedRun load_run(const std::string& run_dir);
+// A run directory's config.yaml alone (what load_run reads first); rynn::Error when the directory has none.
+RunConfig load_run_dir_config(const std::string& run_dir);
 
 // The model of a config, sized for a vocabulary and action dimension.
 // state_dim: the episodes' state size (used by the head when model.head_state).

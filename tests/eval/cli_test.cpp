@@ -242,6 +242,10 @@ TEST(EvalExpertCli, SolvesTheTaskAndShowsProgress) {
   EXPECT_NE(r.err.find("2/2 success"), std::string::npos) << r.err;
   expect_error({"eval-expert", "--suite", "spatial", "--trials", "0", "--out", out.string()}, "--trials must be >= 1");
   expect_error({"eval-expert", "--suite", "spatial", "--tasks", "0,1x", "--out", out.string()}, "--tasks: '1x' is not an integer");
+  // Range-checked before the narrowing to int (2^32 would wrap to task 0).
+  expect_error({"eval-expert", "--suite", "spatial", "--tasks", "4294967296", "--out", out.string()},
+               "suite 'spatial' has tasks 0..9, got 4294967296");
+  expect_error({"eval-expert", "--suite", "spatial", "--tasks", "-1", "--out", out.string()}, "has tasks 0..9, got -1");
 }
 
 }  // namespace

@@ -57,16 +57,4 @@ inline bool straight_ready() {
   return sh(bin() + " train " + src() + "/configs/tiny.yaml" + common() + " name=straight") == 0 && metrics(run).size() == 20u;
 }
 
-// The tensor names in a run's last checkpoint's model.safetensors (its JSON header).
-inline std::string weight_names(const fs::path& run) {
-  fs::path last;
-  for (const auto& e : fs::directory_iterator(run / "checkpoints")) last = std::max(last, e.path());
-  std::ifstream f(last / "model.safetensors", std::ios::binary);
-  uint64_t n = 0;
-  f.read(reinterpret_cast<char*>(&n), 8);
-  std::string header(n, '\0');
-  f.read(header.data(), (std::streamsize)n);
-  return header;
-}
-
 }  // namespace rynn_test

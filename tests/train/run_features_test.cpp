@@ -12,6 +12,31 @@
 
 using namespace rynn_test;
 
+// The tensor names in a run's last checkpoint's model.safetensors (its JSON header).
+static std::string weight_names(const fs::path& run) {
+  fs::path last;
+  for (const auto& e : fs::directory_iterator(run / "checkpoints")) last = std::max(last, e.path());
+  std::ifstream f(last / "model.safetensors", std::ios::binary);
+  uint64_t n = 0;
+  f.read(reinterpret_cast<char*>(&n), 8);
+  std::string header(n, '\0');
+  f.read(header.data(), (std::streamsize)n);
+  return header;
+}
+
+// Trains configs/tiny.yaml as runs/<name> for 4 steps with the given overrides (on the shared run's data and
+// tokenizers), then runs `rynn eval --policy-only` on task 0 for one trial; returns its report.json.
+static nlohmann::json train_and_eval(const std::string& name, const std::string& overrides) {
+  EXPECT_EQ(sh(bin() + " train " + src() + "/configs/tiny.yaml" + common() + " name=" + name + " " + overrides +
+               " train.steps=4 train.ckpt_every=4"),
+            0);
+  const fs::path out = work() / ("eval_" + name);
+  EXPECT_EQ(sh(bin() + " eval " + (work() / "runs" / name).string() +
+               " --policy-only --tasks 0 --trials 1 --videos 0 --threads 1 --open-loop 1 --out " + out.string()),
+            0);
+  return nlohmann::json::parse(slurp(out / "report.json"));
+}
+
 // The Action Transformer's parameter count that `rynn model info` gives for a run's config.yaml.
 static int64_t head_params(const fs::path& run) {
   fs::path o = work() / ("info_" + run.filename().string() + ".json");
@@ -48,15 +73,10 @@ TEST(TrainCli, ModelInfoTakesARunsOwnVocabulary) {
 TEST(TrainCli, HeadStateRunTrainsAndActs) {
   ASSERT_TRUE(straight_ready());
   const std::string cfg = src() + "/configs/tiny.yaml";
-  ASSERT_EQ(sh(bin() + " train " + cfg + common() + " name=head_state model.head_state=true train.steps=4 train.ckpt_every=4"), 0);
+  const auto j = train_and_eval("head_state", "model.head_state=true");
   fs::path run = work() / "runs" / "head_state";
   EXPECT_NE(weight_names(run).find("action_head.state_proj.weight"), std::string::npos);
   EXPECT_EQ(weight_names(work() / "runs" / "straight").find("state_proj"), std::string::npos);
-  fs::path out = work() / "eval_head_state";
-  ASSERT_EQ(sh(bin() + " eval " + run.string() + " --policy-only --tasks 0 --trials 1 --videos 0 --threads 1 --open-loop 1 --out " +
-               out.string()),
-            0);
-  auto j = nlohmann::json::parse(std::ifstream(out / "report.json"));
   EXPECT_GT(j.at("open_loop_l1").get<double>(), 0.0);
   EXPECT_TRUE(j.at("success_rate").is_number());  // the closed loop ran too
 
@@ -79,15 +99,10 @@ TEST(TrainCli, HeadStateRunTrainsAndActs) {
 TEST(TrainCli, StateDropRunTrainsAndActs) {
   ASSERT_TRUE(straight_ready());
   const std::string cfg = src() + "/configs/tiny.yaml";
-  ASSERT_EQ(sh(bin() + " train " + cfg + common() + " name=state_drop 'sequence.state_drop=[6,7]' train.steps=4 train.ckpt_every=4"), 0);
-  fs::path run = work() / "runs" / "state_drop";
-  const std::string yaml = slurp(run / "config.yaml");
+  const auto j = train_and_eval("state_drop", "'sequence.state_drop=[6,7]'");
+  const std::string yaml = slurp(work() / "runs" / "state_drop" / "config.yaml");
   EXPECT_NE(yaml.find("state_drop: [6, 7]"), std::string::npos) << yaml;
-  fs::path out = work() / "eval_state_drop";
-  ASSERT_EQ(sh(bin() + " eval " + run.string() + " --policy-only --tasks 0 --trials 1 --videos 0 --threads 1 --open-loop 1 --out " +
-               out.string()),
-            0);
-  EXPECT_GT(nlohmann::json::parse(std::ifstream(out / "report.json")).at("open_loop_l1").get<double>(), 0.0);
+  EXPECT_GT(j.at("open_loop_l1").get<double>(), 0.0);
 
   auto fails_with = [&](const std::string& args, const std::string& name, const std::string& want) {
     const fs::path err_file = work() / ("err_" + name + ".txt");
@@ -107,16 +122,10 @@ TEST(TrainCli, StateDropRunTrainsAndActs) {
 // text is an error), and `rynn model info` counts d_model * head_d + head_d = (64 + 1) * 32 more parameters.
 TEST(TrainCli, HeadTextRunTrainsAndActs) {
   ASSERT_TRUE(straight_ready());
-  const std::string cfg = src() + "/configs/tiny.yaml";
-  ASSERT_EQ(sh(bin() + " train " + cfg + common() + " name=head_text model.head_text=true train.steps=4 train.ckpt_every=4"), 0);
+  const auto j = train_and_eval("head_text", "model.head_text=true");
   fs::path run = work() / "runs" / "head_text";
   EXPECT_NE(weight_names(run).find("action_head.text_proj.weight"), std::string::npos);
   EXPECT_EQ(weight_names(work() / "runs" / "straight").find("text_proj"), std::string::npos);
-  fs::path out = work() / "eval_head_text";
-  ASSERT_EQ(sh(bin() + " eval " + run.string() + " --policy-only --tasks 0 --trials 1 --videos 0 --threads 1 --open-loop 1 --out " +
-               out.string()),
-            0);
-  auto j = nlohmann::json::parse(std::ifstream(out / "report.json"));
   EXPECT_GT(j.at("open_loop_l1").get<double>(), 0.0);
   EXPECT_TRUE(j.at("success_rate").is_number());
   EXPECT_EQ(head_params(run) - head_params(work() / "runs" / "straight"), (64 + 1) * 32);
@@ -127,17 +136,9 @@ TEST(TrainCli, HeadTextRunTrainsAndActs) {
 // decodes all blocks at once (tests/nn/action_decoding_test.cpp checks both decoders). report.json says which.
 TEST(TrainCli, DiscreteCausalRunDecodesAsItWasTrained) {
   ASSERT_TRUE(straight_ready());
-  const std::string cfg = src() + "/configs/tiny.yaml";
   for (const char* mask : {"false", "true"}) {
-    const std::string name = std::string("discrete_mask_") + mask;
-    ASSERT_EQ(sh(bin() + " train " + cfg + common() + " name=" + name + " model.head=discrete model.alpha=0 sequence.action_mask=" +
-                 mask + " train.steps=4 train.ckpt_every=4"),
-              0);
-    fs::path out = work() / ("eval_" + name);
-    ASSERT_EQ(sh(bin() + " eval " + (work() / "runs" / name).string() +
-                 " --policy-only --tasks 0 --trials 1 --videos 0 --threads 1 --open-loop 1 --out " + out.string()),
-              0);
-    auto j = nlohmann::json::parse(std::ifstream(out / "report.json"));
+    const auto j = train_and_eval(std::string("discrete_mask_") + mask,
+                                  std::string("model.head=discrete model.alpha=0 sequence.action_mask=") + mask);
     EXPECT_EQ(j.at("meta").at("action_decode").get<std::string>(), std::string(mask) == "false" ? "causal" : "parallel") << mask;
     EXPECT_EQ(j.at("meta").at("action_mask").get<bool>(), std::string(mask) == "true");
     EXPECT_GT(j.at("open_loop_l1").get<double>(), 0.0);
@@ -232,6 +233,22 @@ TEST(TrainCli, DaggerLabelsThePolicysStatesWithTheExpert) {
   fails_with("--out " + fresh.string() + " --base " + (work() / "no_such").string(), "dagger_base", "no_such: no such file or directory");
   fails_with("--out " + fresh.string() + " --tasks 70", "dagger_task", "suite spatial has tasks 0..");
   fails_with("--out " + fresh.string() + " --tasks 0,x", "dagger_task_text", "--tasks: 'x' is not an integer");
+  // The checks that need no model come before it loads: a run whose checkpoints are gone still gets the task error.
+  const fs::path bare = work() / "runs" / "straight_config_only";
+  fs::create_directories(bare);
+  fs::copy_file(fs::path(run) / "config.yaml", bare / "config.yaml", fs::copy_options::overwrite_existing);
+  {
+    const fs::path err_file = work() / "err_dagger_bare.txt";
+    EXPECT_NE(std::system((bin() + " dagger " + bare.string() + " --out " + fresh.string() + " --tasks 4294967296 > /dev/null 2> " +
+                           err_file.string()).c_str()),
+              0);
+    const std::string err = slurp(err_file);
+    EXPECT_NE(err.find("suite spatial has tasks 0..9, got 4294967296"), std::string::npos) << err;
+    EXPECT_NE(std::system((bin() + " dagger " + bare.string() + " --out " + fresh.string() + " --tasks 0 > /dev/null 2> " +
+                           err_file.string()).c_str()),
+              0);
+    EXPECT_NE(slurp(err_file).find("no checkpoint"), std::string::npos) << slurp(err_file);
+  }
   fails_with("--out " + fresh.string() + " --tasks 0 --base " + expert_dir.string(), "dagger_same_seed",
              "has the name this run would write (the same --seed)");
   // Nothing to keep (the tiny policy alone succeeds nowhere, failures not kept): an error, no directory.
