@@ -82,7 +82,7 @@ int run(const std::vector<std::string>& argv) {
   std::vector<float> levels;
   if (gripper == "levels" && !a.has("--wm-only")) {
     if (fs::exists(cfg.data.path))
-      levels = train::gripper_levels(episodes(), run.train_episodes);
+      levels = train::gripper_levels(eps.empty() ? train::load_episodes(cfg.data, false) : eps, run.train_episodes);
     else
       std::fprintf(stderr, "warning: %s: no dataset, so the gripper is binary (-1 / +1)\n", cfg.data.path.c_str());
   }

@@ -63,7 +63,7 @@ std::vector<DaggerTaskResult> generate_dagger(const LoadedRun& run, const std::s
 
   // The gripper commands the policy may give, as `rynn eval` takes them: those of the run's training demos.
   std::vector<float> levels;
-  if (fs::exists(cfg.data.path)) levels = gripper_levels(load_episodes(cfg.data), run.train_episodes);
+  if (fs::exists(cfg.data.path)) levels = gripper_levels(load_episodes(cfg.data, false), run.train_episodes);  // actions only
   ModelPolicyOptions po;
   po.gripper_levels = levels;
   set_num_threads(opt.threads);

@@ -142,20 +142,22 @@ void ensure_dataset(const DataConfig& cfg, const std::string& where) {
   fs::rename(tmp, cfg.path);
 }
 
-std::vector<data::Episode> load_episodes(const DataConfig& cfg) {
+std::vector<data::Episode> load_episodes(const DataConfig& cfg, bool images) {
   std::vector<data::Episode> eps;
   bool lerobot = cfg.format == "lerobot" || (cfg.format == "auto" && fs::exists(fs::path(cfg.path) / "meta" / "info.json"));
   if (lerobot) {
     data::LerobotDataset ds(cfg.path);
-    for (size_t i = 0; i < ds.num_episodes(); ++i) eps.push_back(ds.episode(i));
+    for (size_t i = 0; i < ds.num_episodes(); ++i) eps.push_back(ds.episode(i, images));
   } else {
+    data::LiberoReadOptions ro;
+    ro.images = images;
     for (auto& f : data::libero_files(cfg.path))
-      for (auto& e : data::read_libero(f)) eps.push_back(std::move(e));
+      for (auto& e : data::read_libero(f, ro)) eps.push_back(std::move(e));
   }
   if (eps.empty()) throw_error(cfg.path, ": no episodes");
   for (auto& e : eps) {
     if (cfg.no_op_filter && e.action_dim == 7) e = data::no_op_filter(e);
-    if (!cfg.crop.whole() || e.height != cfg.image_size || e.width != cfg.image_size)
+    if (images && (!cfg.crop.whole() || e.height != cfg.image_size || e.width != cfg.image_size))
       e = data::crop_resize(e, cfg.crop, (int)cfg.image_size, (int)cfg.image_size);
   }
   return eps;

@@ -38,7 +38,8 @@ bool dataset_present(const std::string& path);
 // Generates the config's dataset when it is missing and data.generate_suite is set.
 void ensure_dataset(const DataConfig& cfg, const std::string& where);
 // Reads every episode (images included), applies the no-op filter (if on), crops the front camera to data.crop
-// and resizes both cameras to image_size.
-std::vector<data::Episode> load_episodes(const DataConfig& cfg);
+// and resizes both cameras to image_size. images false: states and actions only (the same frames kept by the
+// no-op filter, the two cameras left empty), for what needs no pixels (the gripper levels of rynn eval).
+std::vector<data::Episode> load_episodes(const DataConfig& cfg, bool images = true);
 
 }  // namespace rynn::train

@@ -79,6 +79,33 @@ TEST(GeneratedDemos, LeRobotFormatOnFirstUse) {
   fs::remove_all(dir);
 }
 
+// load_episodes(cfg, false), what rynn eval and rynn dagger read for the gripper levels: the frames the no-op
+// filter keeps with images, the same states and actions, no pixels; in both formats, with a crop and a resize
+// that the image path applies.
+TEST(GeneratedDemos, ActionsOnlyLoadKeepsTheSameFrames) {
+  const fs::path dir = fs::temp_directory_path() / ("rynn_dataset_noimg_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  for (const std::string format : {"libero", "lerobot"}) {
+    train::DataConfig cfg = one_demo(dir, "spatial_" + format, "spatial", format);
+    cfg.demos = 2;
+    cfg.image_size = 8;
+    cfg.crop = {0.1, 0.1, 0.8, 0.8};
+    train::ensure_dataset(cfg, "test");
+    const auto full = train::load_episodes(cfg), bare = train::load_episodes(cfg, false);
+    ASSERT_EQ(full.size(), 2u) << format;
+    ASSERT_EQ(bare.size(), 2u) << format;
+    for (size_t e = 0; e < full.size(); ++e) {
+      EXPECT_EQ(full[e].front.size(), size_t(full[e].length) * 8 * 8 * 3) << format;
+      EXPECT_TRUE(bare[e].front.empty() && bare[e].wrist.empty()) << format;
+      EXPECT_EQ(bare[e].length, full[e].length) << format;
+      EXPECT_EQ(bare[e].actions, full[e].actions) << format;
+      EXPECT_EQ(bare[e].state, full[e].state) << format;
+      EXPECT_EQ(bare[e].instruction, full[e].instruction) << format;
+    }
+  }
+  fs::remove_all(dir);
+}
+
 // An SO100 suite has a 6-D joint state, which LIBERO files cannot hold: format auto writes LeRobot, and an
 // explicit libero is one clear error naming the field, before any demo is made.
 TEST(GeneratedDemos, So100SuiteIsWrittenAsLeRobotUnderAuto) {
