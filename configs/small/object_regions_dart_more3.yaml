@@ -1,0 +1,9 @@
+# A fourth cosine cycle of 2500 steps (10000 in all) on the 40 DART demos of Object task 0, from
+# object_regions_dart_more2.yaml's weights: the line went 0 / 20 (2500 steps), 11 / 50 (5000), 21 / 50 (7500).
+#   rynn train configs/small/object_regions_dart_more2.yaml   (the starting run)
+#   rynn train configs/small/object_regions_dart_more3.yaml
+#   rynn eval runs/object_regions_dart_more3 --trials 50 --videos 1 --threads 2 --policy-only --open-loop 0 --out runs/object_regions_dart_more3/eval50
+base: object_regions_dart_more.yaml
+name: object_regions_dart_more3
+train:
+  init_from: runs/object_regions_dart_more2
