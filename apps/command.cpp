@@ -95,6 +95,13 @@ std::vector<long> Args::get_int_list(const std::string& f) const {
   return out;
 }
 
+std::vector<long> Args::get_int_list(const std::string& f, long lo, long hi, const std::string& range) const {
+  std::vector<long> out = get_int_list(f);
+  for (long v : out)
+    if (v < lo || v > hi) throw_error("rynn ", cmd_, ": ", f, ": ", range, " ", lo, "..", hi, ", got ", v);
+  return out;
+}
+
 double Args::get_double(const std::string& f, double def) const {
   auto it = kv_.find(f);
   if (it == kv_.end()) return def;

@@ -34,6 +34,9 @@ class Args {
   double get_double(const std::string& flag, double def) const;
   // A comma-separated list of integers ("0,3"); empty when the flag is absent.
   std::vector<long> get_int_list(const std::string& flag) const;
+  // The same, each value checked to lie in lo..hi: else "rynn CMD: FLAG: <range> lo..hi, got v", range naming
+  // what the values index (e.g. "suite 'goal' has tasks").
+  std::vector<long> get_int_list(const std::string& flag, long lo, long hi, const std::string& range) const;
   const std::vector<std::string>& positional() const { return pos_; }
 
  private:

@@ -69,30 +69,65 @@ int run(const std::vector<std::string>& argv) {
               {"wrist", cfg.sequence.wrist}, {"state", cfg.sequence.state}, {"history", cfg.sequence.history},
               {"action_mask", cfg.sequence.action_mask}, {"blind", a.has("--blind")},
               {"action_decode", head == "discrete" ? train::decode_mode_name(train::decode_mode(cfg, decode)) : "continuous"}};
+  // The closed loop's settings, checked before the datasets load and the open-loop probe runs.
+  const int64_t trials = a.get_int("--trials", cfg.eval.trials);
+  if (trials < 0) throw_error("rynn eval: --trials must be >= 0 (0: no closed loop), got ", trials);
+  const bool closed_loop = !a.has("--wm-only") && trials > 0;
+  std::string suite;
+  std::vector<int> ids;  // empty: every task of the suite
+  train::ModelPolicyOptions po;
+  if (closed_loop) {
+    suite = a.get("--suite", cfg.eval.suite.empty() ? cfg.data.generate_suite : cfg.eval.suite);
+    if (suite.empty()) throw_error("rynn eval: no suite (pass --suite or set eval.suite)");
+    const long n_tasks = (long)sim::tasks(suite).size();  // throws for an unknown suite
+    const std::string range = "suite '" + suite + "' has tasks";
+    if (a.has("--tasks")) {
+      for (long id : a.get_int_list("--tasks", 0, n_tasks - 1, range)) ids.push_back((int)id);
+    } else {
+      for (int64_t id : cfg.eval.tasks.empty() ? cfg.data.tasks : cfg.eval.tasks) {
+        if (id < 0 || id >= n_tasks)
+          throw_error(run.dir, "/config.yaml: ", cfg.eval.tasks.empty() ? "data.tasks: " : "eval.tasks: ", range, " 0..",
+                      n_tasks - 1, ", got ", id);
+        ids.push_back((int)id);
+      }
+    }
+    po.head = head;
+    // --ensemble m given: temporal ensembling, with no re-planning unless --replan is given too (an error).
+    po.ensemble = a.get_double("--ensemble", cfg.eval.ensemble);
+    if (po.ensemble < 0 && po.ensemble != -1)
+      throw_error("rynn eval: --ensemble (eval.ensemble) must be -1 (off) or >= 0, got ", po.ensemble);
+    po.replan = a.get_int("--replan", a.has("--ensemble") ? 0 : cfg.eval.replan);
+    if (po.ensemble >= 0 && po.replan > 0)
+      throw_error("rynn eval: --ensemble predicts a chunk every step; it excludes --replan (eval.replan) ", po.replan);
+  }
   nlohmann::json summary;
   std::vector<data::Episode> eps;
   auto episodes = [&]() -> const std::vector<data::Episode>& {
     if (eps.empty()) eps = train::load_episodes(cfg.data);
     return eps;
   };
-  // The gripper commands the policy may give: those of the training demos (levels), or LIBERO's -1 / +1.
-  const std::string gripper = a.get("--gripper", "levels");
-  if (gripper != "levels" && gripper != "binary")
-    throw_error("rynn eval: --gripper must be levels or binary, got '", gripper, "'");
-  std::vector<float> levels;
-  if (gripper == "levels" && !a.has("--wm-only")) {
-    if (fs::exists(cfg.data.path))
-      levels = train::gripper_levels(eps.empty() ? train::load_episodes(cfg.data, false) : eps, run.train_episodes);
-    else
-      std::fprintf(stderr, "warning: %s: no dataset, so the gripper is binary (-1 / +1)\n", cfg.data.path.c_str());
-  }
-  rep.meta["gripper_levels"] = levels.empty() ? nlohmann::json("binary") : nlohmann::json(levels);
   const int64_t n_open_loop = a.get_int("--open-loop", 4);
   if (n_open_loop < 0) throw_error("rynn eval: --open-loop must be >= 0 (0: skip), got ", n_open_loop);
   const int64_t ol_stride = a.get_int("--open-loop-stride", train::kOpenLoopStride);
   if (ol_stride < 1) throw_error("rynn eval: --open-loop-stride must be >= 1, got ", ol_stride);
   const int64_t ol_until = a.get_int("--open-loop-until", 0);
   if (ol_until < 0) throw_error("rynn eval: --open-loop-until must be >= 0 (0: the whole episode), got ", ol_until);
+  // The gripper commands the policy may give: those of the training demos (levels), or LIBERO's -1 / +1.
+  const std::string gripper = a.get("--gripper", "levels");
+  if (gripper != "levels" && gripper != "binary")
+    throw_error("rynn eval: --gripper must be levels or binary, got '", gripper, "'");
+  std::vector<float> levels;
+  if (gripper == "levels" && !a.has("--wm-only")) {
+    if (fs::exists(cfg.data.path)) {
+      // The levels need states and actions only; load the images now if a later stage reads them anyway (the
+      // open-loop probe, --starts, the world-model rollouts), so no file is read twice.
+      const bool images_later = n_open_loop > 0 || starts != "eval" || (!a.has("--policy-only") && cfg.eval.wm_episodes > 0);
+      levels = train::gripper_levels(images_later ? episodes() : train::load_episodes(cfg.data, false), run.train_episodes);
+    } else {
+      std::fprintf(stderr, "warning: %s: no dataset, so the gripper is binary (-1 / +1)\n", cfg.data.path.c_str());
+    }
+  }
+  rep.meta["gripper_levels"] = levels.empty() ? nlohmann::json("binary") : nlohmann::json(levels);
   // --threads: episodes in parallel in the closed loop, and the cores the open-loop probe and the world-model
   // rollouts may use (without it those take every core: a side-by-side evaluation passes --threads 1).
   const int64_t threads = a.get_int("--threads", 2);
@@ -114,16 +149,16 @@ int run(const std::vector<std::string>& argv) {
       std::fprintf(stderr, "warning: %s: no dataset, so no open-loop action error (--open-loop 0 silences this)\n",
                    cfg.data.path.c_str());
     } else {
-      for (auto [name, ids] : {std::pair{"val", per_task(run.val_episodes)}, std::pair{"train", per_task(run.train_episodes)}}) {
-        if (ids.empty()) continue;
-        const auto st = train::open_loop_actions(run, episodes(), ids, ol_stride,
+      for (auto [name, split_ids] : {std::pair{"val", per_task(run.val_episodes)}, std::pair{"train", per_task(run.train_episodes)}}) {
+        if (split_ids.empty()) continue;
+        const auto st = train::open_loop_actions(run, episodes(), split_ids, ol_stride,
                                                  {head, 0, a.has("--blind"), decode, levels}, ol_until, !dump_path.empty());
         ol[name] = train::open_loop_json(st);
-        ol[name]["episodes"] = ids;
+        ol[name]["episodes"] = split_ids;
         // The floor a policy must beat: the training episodes' median trajectory, blind to every observation.
         auto mo = train::open_loop_options(run, ol_stride, ol_until, levels);
         mo.keep_chunks = !dump_path.empty();
-        auto mt = train::median_trajectory_error(episodes(), run.train_episodes, ids, *run.tok.action_bins, mo);
+        auto mt = train::median_trajectory_error(episodes(), run.train_episodes, split_ids, *run.tok.action_bins, mo);
         add_dump(name, "policy", st);
         add_dump(name, "median_trajectory", mt);
         ol[name]["median_trajectory"] = {{"l1", mt.l1}, {"l1_first", mt.l1_first}, {"l1_per_dim", mt.l1_per_dim}};
@@ -135,19 +170,10 @@ int run(const std::vector<std::string>& argv) {
       summary["open_loop_l1"] = ol.contains("val") ? ol["val"]["l1"] : ol["train"]["l1"];
     }
   }
-  const int64_t trials = a.get_int("--trials", cfg.eval.trials);
-  if (trials < 0) throw_error("rynn eval: --trials must be >= 0 (0: no closed loop), got ", trials);
-  if (!a.has("--wm-only") && trials > 0) {
+  if (closed_loop) {
     // One thread an episode: episodes run in parallel instead. Set here, after the open-loop probe (all cores),
     // or each episode's matmuls would spin on every core (6x slower with two evals side by side on 2 cores).
     set_num_threads(1);
-    std::string suite = a.get("--suite", cfg.eval.suite.empty() ? cfg.data.generate_suite : cfg.eval.suite);
-    if (suite.empty()) throw_error("rynn eval: no suite (pass --suite or set eval.suite)");
-    std::vector<int64_t> tasks = cfg.eval.tasks.empty() ? cfg.data.tasks : cfg.eval.tasks;
-    if (a.has("--tasks")) {
-      tasks.clear();
-      for (long id : a.get_int_list("--tasks")) tasks.push_back(id);
-    }
     eval::RolloutEvalOptions ro;
     ro.trials = (int)trials;
     ro.wait_steps = (int)cfg.eval.wait_steps;
@@ -156,15 +182,6 @@ int run(const std::vector<std::string>& argv) {
     ro.progress = true;
     ro.videos_per_task = (int)a.get_int("--videos", cfg.eval.videos);
     ro.video_dir = (fs::path(out) / "videos").string();
-    train::ModelPolicyOptions po;
-    po.head = head;
-    // --ensemble m given: temporal ensembling, with no re-planning unless --replan is given too (an error).
-    po.ensemble = a.get_double("--ensemble", cfg.eval.ensemble);
-    if (po.ensemble < 0 && po.ensemble != -1)
-      throw_error("rynn eval: --ensemble (eval.ensemble) must be -1 (off) or >= 0, got ", po.ensemble);
-    po.replan = a.get_int("--replan", a.has("--ensemble") ? 0 : cfg.eval.replan);
-    if (po.ensemble >= 0 && po.replan > 0)
-      throw_error("rynn eval: --ensemble predicts a chunk every step; it excludes --replan (eval.replan) ", po.replan);
     rep.meta["ensemble"] = po.ensemble;
     po.blind = a.has("--blind");
     po.decode = decode;
@@ -173,7 +190,6 @@ int run(const std::vector<std::string>& argv) {
     auto factory = [&](const eval::PolicyRequest& r) -> std::unique_ptr<sim::Policy> {
       return std::make_unique<train::ModelPolicy>(run, r.task.instruction, po);
     };
-    std::vector<int> ids(tasks.begin(), tasks.end());
     if (starts != "eval") {
       // The first recorded states of the split's episodes, matched to tasks by instruction, in split order.
       const auto infos = sim::tasks(suite);
@@ -182,7 +198,6 @@ int run(const std::vector<std::string>& argv) {
         for (const auto& t : infos) want.push_back(t.id);
       const auto& split = starts == "train" ? run.train_episodes : run.val_episodes;
       for (int id : want) {
-        if (id < 0 || id >= (int)infos.size()) throw_error("rynn eval: suite ", suite, " has no task ", id);
         auto& v = ro.start_states[id];
         for (int64_t e : split) {
           const data::Episode& ep = episodes().at(e);

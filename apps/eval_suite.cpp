@@ -61,11 +61,8 @@ RYNN_COMMAND("eval-expert", "closed-loop evaluation of the scripted expert (or a
                const uint64_t seed = static_cast<uint64_t>(args.get_int("--seed", 0));
                std::vector<int> tasks;
                const long n_tasks = static_cast<long>(rynn::sim::tasks(suite).size());  // throws for an unknown suite
-               for (long id : args.get_int_list("--tasks")) {  // checked before the int cast
-                 if (id < 0 || id >= n_tasks)
-                   rynn::throw_error("rynn eval-expert: --tasks: suite '", suite, "' has tasks 0..", n_tasks - 1, ", got ", id);
-                 tasks.push_back(static_cast<int>(id));
-               }
+               for (long id : args.get_int_list("--tasks", 0, n_tasks - 1, "suite '" + suite + "' has tasks"))
+                 tasks.push_back(static_cast<int>(id));  // in range, so the cast keeps it
                rynn::eval::PolicyFactory factory = [&](const rynn::eval::PolicyRequest& r)
                    -> std::unique_ptr<rynn::sim::Policy> {
                  const uint64_t s = seed + static_cast<uint64_t>(r.init_index);

@@ -16,10 +16,7 @@ namespace {
 // --tasks as ids, checked against the suite.
 std::vector<int> task_ids(const rynn::app::Args& args, int n, const std::string& suite) {
   std::vector<int> out;
-  for (long v : args.get_int_list("--tasks")) {
-    if (v < 0 || v >= n) rynn::throw_error("rynn sim gen: --tasks: suite '", suite, "' has tasks 0..", n - 1, ", got ", v);
-    out.push_back(static_cast<int>(v));
-  }
+  for (long v : args.get_int_list("--tasks", 0, n - 1, "suite '" + suite + "' has tasks")) out.push_back(static_cast<int>(v));
   if (out.empty())  // no --tasks (or an empty list): every task of the suite
     for (int i = 0; i < n; ++i) out.push_back(i);
   return out;

@@ -26,6 +26,7 @@ int run(const std::vector<std::string>& argv) {
   opt.run_dir = a.get("--out", "");
   opt.stop_after = a.get_int("--stop-after", 0);
   opt.quiet = a.has("--quiet");
+  opt.config_file = a.positional()[0];
   auto r = rynn::train::run_training(cfg, opt);
   nlohmann::json j{{"run_dir", r.run_dir}, {"steps", r.steps}, {"final_loss", r.final_loss}, {"seconds", r.seconds}};
   if (rynn::train::Distributed::get().is_root()) std::printf("%s\n", j.dump().c_str());  // one line under mpirun

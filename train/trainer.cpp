@@ -184,7 +184,7 @@ TrainResult run_training(const RunConfig& cfg, const TrainOptions& opt) {
                                  inherit ? "train.init_from: " + cfg.train.init_from : run_dir.string());
 
   // Data (rank 0 generates, everyone reads).
-  if (dist.is_root()) ensure_dataset(cfg.data, "config");
+  if (dist.is_root()) ensure_dataset(cfg.data, opt.config_file);
   dist.barrier();
   std::vector<data::Episode> eps = load_episodes(cfg.data);
   data::Split split;
@@ -195,7 +195,12 @@ TrainResult run_training(const RunConfig& cfg, const TrainOptions& opt) {
   }
   std::vector<data::Episode> train_eps;
   for (auto i : split.train) train_eps.push_back(eps.at(i));
-  if (train_eps.empty()) throw_error("config: data: no training episodes after the validation split");
+  if (train_eps.empty()) throw_error(opt.config_file, ": data: no training episodes after the validation split");
+  // run_config.cpp checks state_drop's lower bound; its upper one is the data's state size, known only now.
+  for (int64_t d : cfg.sequence.state_drop)
+    if (d >= train_eps[0].state_dim)
+      throw_error(opt.config_file, ": sequence.state_drop: dim ", d, " is outside the state's 0..", train_eps[0].state_dim - 1,
+                  " (", cfg.data.path, ")");
 
   // Tokenizers.
   auto image = image_tokenizer_for(cfg, &train_eps);

@@ -21,6 +21,7 @@ struct TrainOptions {
   std::string run_dir;       // overrides <out_dir>/<name>
   int64_t stop_after = 0;    // stop after this many steps in this process (tests); 0 = run to the end
   bool quiet = false;
+  std::string config_file = "config";  // where cfg came from, for the errors that need the data to be read first
 };
 
 struct TrainResult {

@@ -36,7 +36,8 @@ TEST(TrainCli, BadConfigFailsBeforeAnyWork) {
   EXPECT_NE(rc, 0);
   std::ifstream in3(out);
   err.assign((std::istreambuf_iterator<char>(in3)), {});
-  EXPECT_NE(err.find("data.path: /nonexistent/x holds no LIBERO or LeRobot dataset"), std::string::npos) << err;
+  EXPECT_NE(err.find(src() + "/configs/tiny.yaml: data.path: /nonexistent/x holds no LIBERO or LeRobot dataset"),
+            std::string::npos) << err;
   EXPECT_FALSE(fs::exists(work() / "runs" / "tiny"));  // no run directory was started
 }
 
@@ -217,6 +218,32 @@ TEST(EvalCli, StartsFromTrainingEpisodes) {
   std::ifstream in(err);
   std::string e((std::istreambuf_iterator<char>(in)), {});
   EXPECT_NE(e.find("--starts must be eval, train or val, got 'everywhere'"), std::string::npos) << e;
+}
+
+// rynn eval checks the closed loop's suite and task ids before it loads the datasets or runs the open-loop
+// probe: an id past the suite (2^32 used to be cast to int and evaluate task 0), a negative one and an unknown
+// suite each give one error and write no report.
+TEST(EvalCli, BadTasksFailBeforeAnyWork) {
+  fs::path run = work() / "runs" / "straight";
+  ASSERT_TRUE(straight_ready());
+  fs::path out = work() / "eval_bad_tasks";
+  fs::remove_all(out);
+  auto fails_with = [&](const std::string& flags, const std::string& want) {
+    const std::string err = (work() / "bad_tasks_err.txt").string();
+    const fs::path dump = work() / "bad_tasks_dump.jsonl";  // what the open-loop probe writes
+    fs::remove(dump);
+    int rc = std::system((bin() + " eval " + run.string() + " --trials 1 --videos 0 --threads 1 --open-loop 1 --open-loop-dump " +
+                          dump.string() + " " + flags + " --out " + out.string() + " 2> " + err).c_str());
+    EXPECT_EQ(WEXITSTATUS(rc), 1) << flags;
+    std::ifstream in(err);
+    const std::string e((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_NE(e.find(want), std::string::npos) << flags << ": " << e;
+    EXPECT_FALSE(fs::exists(dump)) << flags << ": the open-loop probe ran first";
+    EXPECT_FALSE(fs::exists(out / "report.json")) << flags;
+  };
+  fails_with("--tasks 4294967296", "rynn eval: --tasks: suite 'spatial' has tasks 0..9, got 4294967296");
+  fails_with("--tasks 0,-1", "suite 'spatial' has tasks 0..9, got -1");
+  fails_with("--suite nowhere --tasks 0", "unknown sim suite 'nowhere'");
 }
 
 // --ensemble m: ACT's temporal ensembling (the averaging itself: ChunkPolicy.TemporalEnsemblingWeightsOldestFirst,

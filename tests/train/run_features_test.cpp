@@ -25,16 +25,17 @@ static std::string weight_names(const fs::path& run) {
 }
 
 // Trains configs/tiny.yaml as runs/<name> for 4 steps with the given overrides (on the shared run's data and
-// tokenizers), then runs `rynn eval --policy-only` on task 0 for one trial; returns its report.json.
-static nlohmann::json train_and_eval(const std::string& name, const std::string& overrides) {
-  EXPECT_EQ(sh(bin() + " train " + src() + "/configs/tiny.yaml" + common() + " name=" + name + " " + overrides +
+// tokenizers), then runs `rynn eval --policy-only` on task 0 for one trial; its report.json into *report. A
+// failed train or eval stops the calling test there (call it inside ASSERT_NO_FATAL_FAILURE).
+static void train_and_eval(const std::string& name, const std::string& overrides, nlohmann::json* report) {
+  ASSERT_EQ(sh(bin() + " train " + src() + "/configs/tiny.yaml" + common() + " name=" + name + " " + overrides +
                " train.steps=4 train.ckpt_every=4"),
-            0);
+            0) << name;
   const fs::path out = work() / ("eval_" + name);
-  EXPECT_EQ(sh(bin() + " eval " + (work() / "runs" / name).string() +
+  ASSERT_EQ(sh(bin() + " eval " + (work() / "runs" / name).string() +
                " --policy-only --tasks 0 --trials 1 --videos 0 --threads 1 --open-loop 1 --out " + out.string()),
-            0);
-  return nlohmann::json::parse(slurp(out / "report.json"));
+            0) << name;
+  *report = nlohmann::json::parse(slurp(out / "report.json"));
 }
 
 // The Action Transformer's parameter count that `rynn model info` gives for a run's config.yaml.
@@ -73,7 +74,8 @@ TEST(TrainCli, ModelInfoTakesARunsOwnVocabulary) {
 TEST(TrainCli, HeadStateRunTrainsAndActs) {
   ASSERT_TRUE(straight_ready());
   const std::string cfg = src() + "/configs/tiny.yaml";
-  const auto j = train_and_eval("head_state", "model.head_state=true");
+  nlohmann::json j;
+  ASSERT_NO_FATAL_FAILURE(train_and_eval("head_state", "model.head_state=true", &j));
   fs::path run = work() / "runs" / "head_state";
   EXPECT_NE(weight_names(run).find("action_head.state_proj.weight"), std::string::npos);
   EXPECT_EQ(weight_names(work() / "runs" / "straight").find("state_proj"), std::string::npos);
@@ -99,7 +101,8 @@ TEST(TrainCli, HeadStateRunTrainsAndActs) {
 TEST(TrainCli, StateDropRunTrainsAndActs) {
   ASSERT_TRUE(straight_ready());
   const std::string cfg = src() + "/configs/tiny.yaml";
-  const auto j = train_and_eval("state_drop", "'sequence.state_drop=[6,7]'");
+  nlohmann::json j;
+  ASSERT_NO_FATAL_FAILURE(train_and_eval("state_drop", "'sequence.state_drop=[6,7]'", &j));
   const std::string yaml = slurp(work() / "runs" / "state_drop" / "config.yaml");
   EXPECT_NE(yaml.find("state_drop: [6, 7]"), std::string::npos) << yaml;
   EXPECT_GT(j.at("open_loop_l1").get<double>(), 0.0);
@@ -112,7 +115,8 @@ TEST(TrainCli, StateDropRunTrainsAndActs) {
     EXPECT_NE(err.find(want), std::string::npos) << err;
     EXPECT_FALSE(fs::exists(work() / "runs" / name / "checkpoints")) << args;
   };
-  fails_with("'sequence.state_drop=[8]' train.steps=4", "state_drop_past", "state_drop dim 8 is outside the state's 0..7");
+  fails_with("'sequence.state_drop=[8]' train.steps=4", "state_drop_past",
+             cfg + ": sequence.state_drop: dim 8 is outside the state's 0..7");
   fails_with("'sequence.state_drop=[6]' sequence.state=false train.steps=4", "state_drop_nostate",
              "sequence.state_drop needs sequence.state: true");
 }
@@ -122,7 +126,8 @@ TEST(TrainCli, StateDropRunTrainsAndActs) {
 // text is an error), and `rynn model info` counts d_model * head_d + head_d = (64 + 1) * 32 more parameters.
 TEST(TrainCli, HeadTextRunTrainsAndActs) {
   ASSERT_TRUE(straight_ready());
-  const auto j = train_and_eval("head_text", "model.head_text=true");
+  nlohmann::json j;
+  ASSERT_NO_FATAL_FAILURE(train_and_eval("head_text", "model.head_text=true", &j));
   fs::path run = work() / "runs" / "head_text";
   EXPECT_NE(weight_names(run).find("action_head.text_proj.weight"), std::string::npos);
   EXPECT_EQ(weight_names(work() / "runs" / "straight").find("text_proj"), std::string::npos);
@@ -137,8 +142,9 @@ TEST(TrainCli, HeadTextRunTrainsAndActs) {
 TEST(TrainCli, DiscreteCausalRunDecodesAsItWasTrained) {
   ASSERT_TRUE(straight_ready());
   for (const char* mask : {"false", "true"}) {
-    const auto j = train_and_eval(std::string("discrete_mask_") + mask,
-                                  std::string("model.head=discrete model.alpha=0 sequence.action_mask=") + mask);
+    nlohmann::json j;
+    ASSERT_NO_FATAL_FAILURE(train_and_eval(std::string("discrete_mask_") + mask,
+                                           std::string("model.head=discrete model.alpha=0 sequence.action_mask=") + mask, &j));
     EXPECT_EQ(j.at("meta").at("action_decode").get<std::string>(), std::string(mask) == "false" ? "causal" : "parallel") << mask;
     EXPECT_EQ(j.at("meta").at("action_mask").get<bool>(), std::string(mask) == "true");
     EXPECT_GT(j.at("open_loop_l1").get<double>(), 0.0);
